@@ -1,0 +1,41 @@
+//! # diarc-core
+//!
+//! Pure numerics for the integrated direct/indirect adaptive robust controller (DIARC) of
+//! Mohanty & Yao, "Integrated direct/indirect adaptive robust control of multi-DOF hydraulic
+//! robotic arms" (IMECE2007-41891), for a 3-DOF swing/boom/stick arm driven by three single-rod
+//! hydraulic cylinders.
+//!
+//! * [`arm`]: the rigid arm, loaded from URDF, with `M(q)`, `C(q, q')`, `G(q)` split linearly in the
+//!   payload mass (equation (2)) and the determinant/adjugate parametrisation of `M` (3)-(4).
+//! * [`hydraulics`]: cylinder kinematics, valve orifice flows and chamber pressure dynamics (5)-(8).
+//! * [`plant`]: the full plant state `(q, q', P1, P2)` and its derivative, allocation-free.
+//! * [`control`]: projection (11), rate limit (12), filtered regression and recursive least squares
+//!   (35)-(37), reference trajectories and the backstepping DIARC law (13)-(33) with baselines.
+//!
+//! Units are SI throughout: rad, rad/s, m, kg, N, N m, Pa, m^3, m^3/s, s; the valve command is
+//! in volts.
+//!
+//! Setup returns typed errors ([`ModelError`]); nothing on the control step allocates or fails.
+
+pub mod arm;
+pub mod control;
+pub mod error;
+pub mod hydraulics;
+pub mod plant;
+pub mod scalar;
+
+pub use error::ModelError;
+
+/// Number of joints (and cylinders) of the arm: swing, boom, stick.
+pub const N_JOINTS: usize = 3;
+/// Number of unknown parameters `theta = [mL, Tn1, Tn2, Tn3]` of the design model (9)-(10).
+pub const N_PARAMS: usize = 4;
+
+/// A joint-space vector `[swing, boom, stick]` (rad, rad/s, N m, ... as documented at each use).
+pub type JointVector<T = f64> = nalgebra::Vector3<T>;
+/// A joint-space 3x3 matrix (mass matrix in kg m^2, Coriolis matrix in kg m^2/s, ...).
+pub type JointMatrix<T = f64> = nalgebra::Matrix3<T>;
+/// The parameter vector `theta = [mL (kg), Tn1, Tn2, Tn3 (N m)]`.
+pub type ParamVector<T = f64> = nalgebra::Vector4<T>;
+/// A 4x4 matrix over the parameters (adaptation gain / covariance `Gamma`).
+pub type ParamMatrix<T = f64> = nalgebra::Matrix4<T>;
