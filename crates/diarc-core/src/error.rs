@@ -56,18 +56,34 @@ pub enum ModelError {
 
 impl ModelError {
     /// Shorthand for [`ModelError::Invalid`].
-    pub fn invalid(field: impl Into<String>, value: impl ToString, expected: impl Into<String>) -> Self {
-        Self::Invalid { field: field.into(), value: value.to_string(), expected: expected.into() }
+    pub fn invalid(
+        field: impl Into<String>,
+        value: impl ToString,
+        expected: impl Into<String>,
+    ) -> Self {
+        Self::Invalid {
+            field: field.into(),
+            value: value.to_string(),
+            expected: expected.into(),
+        }
     }
 }
 
 /// Check that `value` is finite and inside `[min, max]`; the error names `field`.
 pub fn check_range(field: &str, value: f64, min: f64, max: f64) -> Result<f64, ModelError> {
     if !value.is_finite() {
-        return Err(ModelError::NotFinite { field: field.to_string(), value });
+        return Err(ModelError::NotFinite {
+            field: field.to_string(),
+            value,
+        });
     }
     if value < min || value > max {
-        return Err(ModelError::OutOfRange { field: field.to_string(), value, min, max });
+        return Err(ModelError::OutOfRange {
+            field: field.to_string(),
+            value,
+            min,
+            max,
+        });
     }
     Ok(value)
 }
@@ -75,17 +91,32 @@ pub fn check_range(field: &str, value: f64, min: f64, max: f64) -> Result<f64, M
 /// Check that `value` is finite and strictly positive; the error names `field`.
 pub fn check_positive(field: &str, value: f64) -> Result<f64, ModelError> {
     if !value.is_finite() {
-        return Err(ModelError::NotFinite { field: field.to_string(), value });
+        return Err(ModelError::NotFinite {
+            field: field.to_string(),
+            value,
+        });
     }
     if value <= 0.0 {
-        return Err(ModelError::OutOfRange { field: field.to_string(), value, min: f64::MIN_POSITIVE, max: f64::INFINITY });
+        return Err(ModelError::OutOfRange {
+            field: field.to_string(),
+            value,
+            min: f64::MIN_POSITIVE,
+            max: f64::INFINITY,
+        });
     }
     Ok(value)
 }
 
 /// Check that `value` is finite; the error names `field`.
 pub fn check_finite(field: &str, value: f64) -> Result<f64, ModelError> {
-    if value.is_finite() { Ok(value) } else { Err(ModelError::NotFinite { field: field.to_string(), value }) }
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(ModelError::NotFinite {
+            field: field.to_string(),
+            value,
+        })
+    }
 }
 
 #[cfg(test)]
@@ -96,8 +127,14 @@ mod tests {
     fn range_check_names_field_and_value() {
         let e = check_range("hydraulics.supply_pressure", -1.0, 0.0, 1e9).unwrap_err();
         let text = e.to_string();
-        assert!(text.contains("hydraulics.supply_pressure") && text.contains("-1"), "{text}");
-        assert!(matches!(check_positive("a", f64::NAN), Err(ModelError::NotFinite { .. })));
+        assert!(
+            text.contains("hydraulics.supply_pressure") && text.contains("-1"),
+            "{text}"
+        );
+        assert!(matches!(
+            check_positive("a", f64::NAN),
+            Err(ModelError::NotFinite { .. })
+        ));
         assert!(check_positive("a", 0.0).is_err());
         assert_eq!(check_positive("a", 2.0), Ok(2.0));
     }

@@ -1,1 +1,32 @@
-//! placeholder module, filled by its issue
+//! The rigid arm of equation (1): `M(q) q'' + C(q, q') q' + G(q) = tau`, for a serial chain of
+//! three revolute joints (swing, boom, stick) loaded from URDF, with a point payload of unknown
+//! mass `mL` at a named frame (equation (2): `M = Mc + mL ML`, `C = Cc + mL CL`, `G = Gc + mL GL`)
+//! and the determinant/adjugate parametrisation of `M` in `mL` (equations (3)-(4)).
+//!
+//! Every dynamics function is generic over [`Scalar`](crate::scalar::Scalar), so the controller
+//! can differentiate it exactly with dual numbers, and none of them allocates.
+
+mod determinant;
+mod dynamics;
+mod kinematics;
+mod model;
+mod payload;
+mod urdf_loader;
+mod urdf_tree;
+
+pub use determinant::{
+    AdjugateCoefficients, DeterminantCoefficients, adjugate, adjugate_coefficients, determinant,
+    determinant_coefficients,
+};
+pub use dynamics::{
+    coriolis_matrix, forward_dynamics, gravity_torque, inverse_dynamics, mass_matrix,
+    nonlinear_effects,
+};
+pub use kinematics::{ArmKinematics, forward_kinematics, payload_jacobian, point_velocity};
+pub use model::{ArmJoint, ArmModel, DEFAULT_ARM_URDF, LinkInertia, PayloadFrame};
+pub use payload::{PayloadSplit, payload_split};
+
+#[cfg(test)]
+mod dynamics_tests;
+#[cfg(test)]
+mod urdf_tests;

@@ -1,0 +1,110 @@
+//! The validated arm model: joint frames, axes, limits and link inertias, as plain data.
+
+use nalgebra::{Matrix3, Vector3};
+
+/// The default arm of `shared/design/default-model.md` (a scaled-down backhoe) as URDF text.
+pub const DEFAULT_ARM_URDF: &str = include_str!("../../data/default_arm.urdf");
+
+/// Mass properties of one moving link, expressed in the frame of the joint that moves it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinkInertia {
+    /// Mass (kg), strictly positive.
+    pub mass: f64,
+    /// Centre of mass in the joint frame (m).
+    pub com: Vector3<f64>,
+    /// Inertia tensor about the centre of mass, in joint-frame axes (kg m^2), symmetric
+    /// positive definite.
+    pub inertia: Matrix3<f64>,
+}
+
+/// One revolute joint of the chain and the link it moves.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmJoint {
+    /// The URDF joint name (`swing`, `boom`, `stick` in the default arm).
+    pub name: String,
+    /// The URDF name of the link this joint moves.
+    pub link_name: String,
+    /// Rotation of the joint frame (at q = 0) relative to the previous joint's frame (or the
+    /// base), with any fixed joints in between folded in.
+    pub origin_rotation: Matrix3<f64>,
+    /// Position of the joint origin in the previous joint's frame (m).
+    pub origin_translation: Vector3<f64>,
+    /// Unit rotation axis in the joint frame.
+    pub axis: Vector3<f64>,
+    /// Lower joint limit (rad).
+    pub lower: f64,
+    /// Upper joint limit (rad).
+    pub upper: f64,
+    /// Velocity limit (rad/s).
+    pub velocity_limit: f64,
+    /// Effort limit (N m).
+    pub effort_limit: f64,
+    /// The moving link's mass properties, fixed children merged in.
+    pub link: LinkInertia,
+}
+
+/// Where the payload point mass sits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PayloadFrame {
+    /// The URDF link (frame) name the payload is attached at.
+    pub name: String,
+    /// Index of the joint whose frame carries the payload (0 = swing, 1 = boom, 2 = stick).
+    pub joint: usize,
+    /// Payload position in that joint's frame (m).
+    pub offset: Vector3<f64>,
+}
+
+/// A validated serial arm of three revolute joints, with a point payload frame.
+///
+/// Build it with [`ArmModel::from_urdf_str`] or [`ArmModel::default_arm`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct ArmModel {
+    /// The URDF robot name.
+    pub name: String,
+    /// The URDF root link name.
+    pub base_link: String,
+    /// The joints from the base outwards.
+    pub joints: [ArmJoint; 3],
+    /// The payload frame.
+    pub payload: PayloadFrame,
+    /// Gravity acceleration vector in the base frame (m/s^2), `[0, 0, -9.81]` by default.
+    pub gravity: Vector3<f64>,
+}
+
+impl ArmModel {
+    /// The default arm of the paper (URDF embedded in the binary), payload at `stick_tip`.
+    pub fn default_arm() -> Self {
+        Self::from_urdf_str(DEFAULT_ARM_URDF, "stick_tip")
+            .expect("the embedded default arm URDF is valid (tested)")
+    }
+
+    /// Joint names, base outwards.
+    pub fn joint_names(&self) -> [&str; 3] {
+        [
+            &self.joints[0].name,
+            &self.joints[1].name,
+            &self.joints[2].name,
+        ]
+    }
+
+    /// Lower joint limits (rad).
+    pub fn lower_limits(&self) -> Vector3<f64> {
+        Vector3::from_fn(|i, _| self.joints[i].lower)
+    }
+
+    /// Upper joint limits (rad).
+    pub fn upper_limits(&self) -> Vector3<f64> {
+        Vector3::from_fn(|i, _| self.joints[i].upper)
+    }
+
+    /// Total mass of the moving links (kg), payload excluded.
+    pub fn link_mass(&self) -> f64 {
+        self.joints.iter().map(|j| j.link.mass).sum()
+    }
+
+    /// Set the gravity vector (m/s^2) in the base frame.
+    pub fn with_gravity(mut self, gravity: Vector3<f64>) -> Self {
+        self.gravity = gravity;
+        self
+    }
+}

@@ -1,0 +1,289 @@
+//! Loading an [`ArmModel`] from URDF text with `urdf-rs`, plus the validation urdf-rs leaves out:
+//! a missing `<limit>` (urdf-rs silently reads all limits as 0), a missing `<inertial>` (mass 0),
+//! zero or negative mass, a non-positive-definite inertia, broken or cyclic chains, unsupported
+//! joint types and namespaced `link`/`joint` elements (which urdf-rs takes for real ones).
+
+use std::collections::HashMap;
+
+use nalgebra::{Matrix3, SymmetricEigen, Vector3};
+
+use super::model::{ArmJoint, ArmModel, LinkInertia, PayloadFrame};
+use super::urdf_tree::{ChainTree, Transform};
+use crate::error::ModelError;
+
+/// What the structural XML pass records about one element, beyond what urdf-rs keeps.
+struct ElementFacts {
+    has_limit: HashMap<String, bool>,
+    has_inertial: HashMap<String, bool>,
+}
+
+/// Parse the raw XML (for line numbers and the facts urdf-rs drops) before urdf-rs sees it.
+fn element_facts(xml: &str) -> Result<ElementFacts, ModelError> {
+    let doc = roxmltree::Document::parse(xml).map_err(|e| ModelError::UrdfParse {
+        message: format!("malformed XML: {e}"),
+    })?;
+    let root = doc.root_element();
+    if root.tag_name().name() != "robot" {
+        return Err(ModelError::invalid(
+            "URDF root element",
+            root.tag_name().name(),
+            "<robot>",
+        ));
+    }
+    let mut facts = ElementFacts {
+        has_limit: HashMap::new(),
+        has_inertial: HashMap::new(),
+    };
+    for node in root.children().filter(|n| n.is_element()) {
+        let tag = node.tag_name();
+        let local = tag.name();
+        if (local == "link" || local == "joint") && tag.namespace().is_some() {
+            let pos = doc.text_pos_at(node.range().start);
+            return Err(ModelError::invalid(
+                format!("URDF element <{local}> at line {}", pos.row),
+                tag.namespace().unwrap_or_default(),
+                "no namespace: urdf-rs would read a namespaced link/joint as a real one; rename it",
+            ));
+        }
+        let name = node.attribute("name").unwrap_or_default().to_string();
+        let has_child = |child: &str| {
+            node.children()
+                .any(|c| c.is_element() && c.tag_name().name() == child)
+        };
+        match local {
+            "joint" => {
+                facts.has_limit.insert(name, has_child("limit"));
+            }
+            "link" => {
+                facts.has_inertial.insert(name, has_child("inertial"));
+            }
+            _ => {}
+        }
+    }
+    Ok(facts)
+}
+
+fn check_vec_finite(field: &str, v: &[f64; 3]) -> Result<(), ModelError> {
+    for (k, x) in v.iter().enumerate() {
+        crate::error::check_finite(&format!("{field}[{k}]"), *x)?;
+    }
+    Ok(())
+}
+
+/// Mass, centre of mass and inertia of one URDF link, in its own link frame.
+fn link_inertia(link: &urdf_rs::Link) -> Result<LinkInertia, ModelError> {
+    let field = format!("link[{}].inertial", link.name);
+    let inertial = &link.inertial;
+    let mass = crate::error::check_finite(&format!("{field}.mass"), inertial.mass.value)?;
+    if mass < 0.0 {
+        return Err(ModelError::OutOfRange {
+            field: format!("{field}.mass"),
+            value: mass,
+            min: 0.0,
+            max: f64::INFINITY,
+        });
+    }
+    check_vec_finite(&format!("{field}.origin.xyz"), &inertial.origin.xyz.0)?;
+    check_vec_finite(&format!("{field}.origin.rpy"), &inertial.origin.rpy.0)?;
+    let i = &inertial.inertia;
+    for (n, v) in [
+        ("ixx", i.ixx),
+        ("ixy", i.ixy),
+        ("ixz", i.ixz),
+        ("iyy", i.iyy),
+        ("iyz", i.iyz),
+        ("izz", i.izz),
+    ] {
+        crate::error::check_finite(&format!("{field}.inertia.{n}"), v)?;
+    }
+    let local = Matrix3::new(
+        i.ixx, i.ixy, i.ixz, i.ixy, i.iyy, i.iyz, i.ixz, i.iyz, i.izz,
+    );
+    let min_eig = SymmetricEigen::new(local).eigenvalues.min();
+    // A point mass (zero inertia) is allowed on any link; a negative principal moment never is.
+    if min_eig < -1e-12 * local.norm().max(1.0) {
+        return Err(ModelError::invalid(
+            format!("{field}.inertia"),
+            format!("smallest principal moment {min_eig:e} kg m^2"),
+            "a positive semi-definite inertia tensor",
+        ));
+    }
+    let frame = Transform::from_pose(&inertial.origin);
+    Ok(LinkInertia {
+        mass,
+        com: frame.p,
+        inertia: frame.r * local * frame.r.transpose(),
+    })
+}
+
+/// Merge `part` (expressed in its own frame, placed by `at` in the carrier frame) into `acc`.
+fn merge_inertia(acc: &mut LinkInertia, part: &LinkInertia, at: &Transform) {
+    if part.mass == 0.0 {
+        return;
+    }
+    let com_part = at.p + at.r * part.com;
+    let inertia_part = at.r * part.inertia * at.r.transpose();
+    let total = acc.mass + part.mass;
+    let com = (acc.com * acc.mass + com_part * part.mass) / total;
+    let shift = |m: f64, d: Vector3<f64>| (Matrix3::identity() * d.dot(&d) - d * d.transpose()) * m;
+    acc.inertia = acc.inertia
+        + shift(acc.mass, acc.com - com)
+        + inertia_part
+        + shift(part.mass, com_part - com);
+    acc.mass = total;
+    acc.com = com;
+}
+
+fn revolute_joint(
+    joint: &urdf_rs::Joint,
+    facts: &ElementFacts,
+    before: &Transform,
+    link: LinkInertia,
+) -> Result<ArmJoint, ModelError> {
+    let field = format!("joint[{}]", joint.name);
+    if !facts.has_limit.get(&joint.name).copied().unwrap_or(false) {
+        return Err(ModelError::invalid(
+            format!("{field}.limit"),
+            "missing",
+            "a <limit lower upper effort velocity/> element (urdf-rs would read every limit as 0)",
+        ));
+    }
+    let l = &joint.limit;
+    for (n, v) in [
+        ("lower", l.lower),
+        ("upper", l.upper),
+        ("effort", l.effort),
+        ("velocity", l.velocity),
+    ] {
+        crate::error::check_finite(&format!("{field}.limit.{n}"), v)?;
+    }
+    if l.lower >= l.upper {
+        return Err(ModelError::OutOfRange {
+            field: format!("{field}.limit.upper"),
+            value: l.upper,
+            min: l.lower,
+            max: f64::INFINITY,
+        });
+    }
+    crate::error::check_positive(&format!("{field}.limit.velocity"), l.velocity)?;
+    crate::error::check_positive(&format!("{field}.limit.effort"), l.effort)?;
+    check_vec_finite(&format!("{field}.origin.xyz"), &joint.origin.xyz.0)?;
+    check_vec_finite(&format!("{field}.origin.rpy"), &joint.origin.rpy.0)?;
+    check_vec_finite(&format!("{field}.axis"), &joint.axis.xyz.0)?;
+    let axis = Vector3::from(joint.axis.xyz.0);
+    if axis.norm() < 1e-9 {
+        return Err(ModelError::invalid(
+            format!("{field}.axis"),
+            format!("{:?}", joint.axis.xyz.0),
+            "a non-zero axis",
+        ));
+    }
+    let origin = before.then(&Transform::from_pose(&joint.origin));
+    Ok(ArmJoint {
+        name: joint.name.clone(),
+        link_name: joint.child.link.clone(),
+        origin_rotation: origin.r,
+        origin_translation: origin.p,
+        axis: axis.normalize(),
+        lower: l.lower,
+        upper: l.upper,
+        velocity_limit: l.velocity,
+        effort_limit: l.effort,
+        link,
+    })
+}
+
+impl ArmModel {
+    /// Load a serial arm of exactly three revolute joints from URDF text; the payload point mass
+    /// sits at the origin of the link (frame) named `payload_frame`.
+    ///
+    /// Fixed joints are folded into the next revolute joint's origin, and the mass of links
+    /// attached by fixed joints is merged into the moving link that carries them. Gravity is
+    /// `[0, 0, -9.81] m/s^2` along the base z axis.
+    pub fn from_urdf_str(xml: &str, payload_frame: &str) -> Result<Self, ModelError> {
+        let facts = element_facts(xml)?;
+        let robot = urdf_rs::read_from_string(xml).map_err(|e| ModelError::UrdfParse {
+            message: e.to_string(),
+        })?;
+        let tree = ChainTree::new(&robot)?;
+        let path = tree.path_to(&robot, payload_frame)?;
+
+        // Walk base -> payload frame, folding fixed transforms and collecting revolute joints.
+        let mut joints: Vec<ArmJoint> = Vec::with_capacity(3);
+        let mut since_last = Transform::identity();
+        for &j in &path {
+            let joint = &robot.joints[j];
+            match joint.joint_type {
+                urdf_rs::JointType::Fixed => {
+                    check_vec_finite(
+                        &format!("joint[{}].origin.xyz", joint.name),
+                        &joint.origin.xyz.0,
+                    )?;
+                    check_vec_finite(
+                        &format!("joint[{}].origin.rpy", joint.name),
+                        &joint.origin.rpy.0,
+                    )?;
+                    since_last = since_last.then(&Transform::from_pose(&joint.origin));
+                }
+                urdf_rs::JointType::Revolute => {
+                    let mut link = LinkInertia {
+                        mass: 0.0,
+                        com: Vector3::zeros(),
+                        inertia: Matrix3::zeros(),
+                    };
+                    for (l, at) in tree.rigid_group(&robot, &joint.child.link) {
+                        let part = &robot.links[l];
+                        let has_inertial =
+                            facts.has_inertial.get(&part.name).copied().unwrap_or(false);
+                        if has_inertial {
+                            merge_inertia(&mut link, &link_inertia(part)?, &at);
+                        }
+                    }
+                    joints.push(revolute_joint(joint, &facts, &since_last, link)?);
+                    since_last = Transform::identity();
+                }
+                _ => unreachable!("ChainTree rejects other joint types"),
+            }
+        }
+        if joints.len() != 3 {
+            return Err(ModelError::invalid(
+                format!("revolute joints between the base and frame '{payload_frame}'"),
+                joints.len(),
+                "exactly 3 (swing, boom, stick)",
+            ));
+        }
+        for j in &joints {
+            if j.link.mass <= 0.0 {
+                return Err(ModelError::OutOfRange {
+                    field: format!("link[{}].inertial.mass", j.link_name),
+                    value: j.link.mass,
+                    min: f64::MIN_POSITIVE,
+                    max: f64::INFINITY,
+                });
+            }
+            let min_eig = SymmetricEigen::new(j.link.inertia).eigenvalues.min();
+            if min_eig <= 0.0 {
+                return Err(ModelError::invalid(
+                    format!("link[{}].inertial.inertia", j.link_name),
+                    format!("smallest principal moment {min_eig:e} kg m^2"),
+                    "a positive definite inertia for a link moved by a revolute joint",
+                ));
+            }
+        }
+        let payload = PayloadFrame {
+            name: payload_frame.to_string(),
+            joint: 2,
+            offset: since_last.p,
+        };
+        let joints: [ArmJoint; 3] = joints
+            .try_into()
+            .map_err(|_| ModelError::invalid("joints", "?", "3"))?;
+        Ok(ArmModel {
+            name: robot.name.clone(),
+            base_link: tree.root_name(&robot).to_string(),
+            joints,
+            payload,
+            gravity: Vector3::new(0.0, 0.0, -9.81),
+        })
+    }
+}
