@@ -1,1 +1,151 @@
+//! URDF loading: the default arm loads, user URDFs load the same way, and every defect urdf-rs
+//! lets through is caught with an error naming the element and the value.
 
+use nalgebra::Vector3;
+
+use super::*;
+use crate::error::ModelError;
+
+fn with(find: &str, replace: &str) -> String {
+    assert!(DEFAULT_ARM_URDF.contains(find), "test fixture: {find:?} not in the default URDF");
+    DEFAULT_ARM_URDF.replacen(find, replace, 1)
+}
+
+fn load_err(xml: &str) -> String {
+    match ArmModel::from_urdf_str(xml, "stick_tip") {
+        Ok(_) => panic!("expected an error"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn default_arm_loads_with_paper_masses() {
+    let arm = ArmModel::default_arm();
+    assert_eq!(arm.joint_names(), ["swing", "boom", "stick"]);
+    assert!((arm.link_mass() - (22.98 + 24.94 + 19.68)).abs() < 1e-12);
+    assert_eq!(arm.payload.joint, 2);
+    assert!((arm.payload.offset - Vector3::new(0.8001, 0.0, 0.0)).norm() < 1e-15);
+    assert_eq!(arm.base_link, "base");
+}
+
+#[test]
+fn missing_limit_is_rejected_naming_the_joint() {
+    let xml = with(r#"<limit lower="-0.345" upper="1.043" effort="5000" velocity="2.0"/>"#, "");
+    let e = load_err(&xml);
+    assert!(e.contains("joint[boom].limit") && e.contains("missing"), "{e}");
+}
+
+#[test]
+fn zero_and_negative_masses_are_rejected() {
+    let e = load_err(&with(r#"<mass value="24.94"/>"#, r#"<mass value="0"/>"#));
+    assert!(e.contains("link[boom_link].inertial.mass") && e.contains("= 0"), "{e}");
+    let e = load_err(&with(r#"<mass value="24.94"/>"#, r#"<mass value="-3"/>"#));
+    assert!(e.contains("link[boom_link].inertial.mass") && e.contains("-3"), "{e}");
+}
+
+#[test]
+fn non_positive_definite_inertia_is_rejected() {
+    let e = load_err(&with(r#"ixx="0.003936""#, r#"ixx="-0.5""#));
+    assert!(e.contains("link[stick_link].inertial.inertia") && e.contains("principal moment"), "{e}");
+}
+
+#[test]
+fn moving_link_without_inertial_is_rejected() {
+    let start = DEFAULT_ARM_URDF.find(r#"<link name="stick_link">"#).unwrap();
+    let end = start + DEFAULT_ARM_URDF[start..].find("</link>").unwrap() + "</link>".len();
+    let xml = format!("{}<link name=\"stick_link\"/>{}", &DEFAULT_ARM_URDF[..start], &DEFAULT_ARM_URDF[end..]);
+    let e = load_err(&xml);
+    assert!(e.contains("link[stick_link].inertial.mass"), "{e}");
+}
+
+#[test]
+fn broken_chain_names_the_missing_link() {
+    let e = load_err(&with(r#"<parent link="swing_link"/>"#, r#"<parent link="swing_lnk"/>"#));
+    assert!(e.contains("joint[boom].parent") && e.contains("swing_lnk"), "{e}");
+}
+
+#[test]
+fn cycle_is_rejected() {
+    // The base becomes the child of the stick tip: no root remains.
+    let xml = with("</robot>", r#"<joint name="loop" type="fixed"><parent link="stick_tip"/><child link="base"/></joint></robot>"#);
+    let e = load_err(&xml);
+    assert!(e.contains("root") && e.contains("cycle"), "{e}");
+}
+
+#[test]
+fn unknown_payload_frame_lists_the_links() {
+    let e = ArmModel::from_urdf_str(DEFAULT_ARM_URDF, "bucket").unwrap_err().to_string();
+    assert!(e.contains("bucket") && e.contains("stick_tip"), "{e}");
+}
+
+#[test]
+fn prismatic_joint_is_rejected() {
+    let e = load_err(&with(r#"<joint name="stick" type="revolute">"#, r#"<joint name="stick" type="prismatic">"#));
+    assert!(e.contains("joint[stick].type") && e.contains("prismatic"), "{e}");
+}
+
+#[test]
+fn namespaced_link_element_is_rejected() {
+    let xml = with("<robot name=\"diarc_backhoe\">", "<robot name=\"diarc_backhoe\" xmlns:diarc=\"urn:diarc\"><diarc:link name=\"ghost\"/>");
+    let e = load_err(&xml);
+    assert!(e.contains("<link>") && e.contains("urn:diarc"), "{e}");
+}
+
+#[test]
+fn malformed_xml_is_a_parse_error() {
+    let e = ArmModel::from_urdf_str("<robot name='x'><link name='a'></robot>", "a").unwrap_err();
+    assert!(matches!(e, ModelError::UrdfParse { .. }), "{e}");
+}
+
+#[test]
+fn non_finite_values_are_rejected() {
+    let e = load_err(&with(r#"<origin xyz="0.9906 0 0" rpy="0 0 0"/>"#, r#"<origin xyz="NaN 0 0" rpy="0 0 0"/>"#));
+    assert!(e.contains("joint[stick].origin.xyz[0]") && e.contains("NaN"), "{e}");
+}
+
+#[test]
+fn two_revolute_joints_are_not_enough() {
+    let xml = with(r#"<joint name="stick" type="revolute">"#, r#"<joint name="stick" type="fixed">"#);
+    let e = load_err(&xml);
+    assert!(e.contains("exactly 3") && e.contains("= 2"), "{e}");
+}
+
+#[test]
+fn mass_on_a_fixed_link_merges_into_its_carrier() {
+    // The payload as a fixed link of 20 kg gives the same dynamics as the payload parameter.
+    let xml = with(
+        r#"<link name="stick_tip"/>"#,
+        r#"<link name="stick_tip"><inertial><origin xyz="0 0 0"/><mass value="20"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial></link>"#,
+    );
+    let loaded = ArmModel::from_urdf_str(&xml, "stick_tip").unwrap();
+    let arm = ArmModel::default_arm();
+    for q in [Vector3::new(0.1, 0.35, -1.4), Vector3::new(-0.6, 0.9, -2.2)] {
+        let qd = Vector3::new(0.3, -0.5, 0.8);
+        let a = mass_matrix(&loaded, &q, 0.0);
+        let b = mass_matrix(&arm, &q, 20.0);
+        assert!((a - b).norm() < 1e-12 * b.norm(), "{a} vs {b}");
+        let ca = coriolis_matrix(&loaded, &q, &qd, 0.0);
+        let cb = coriolis_matrix(&arm, &q, &qd, 20.0);
+        assert!((ca - cb).norm() < 1e-12 * (1.0 + cb.norm()));
+        assert!((gravity_torque(&loaded, &q, 0.0) - gravity_torque(&arm, &q, 20.0)).norm() < 1e-10);
+    }
+}
+
+#[test]
+fn fixed_joints_between_revolute_joints_are_folded() {
+    // Split the boom joint's origin into a fixed offset and yaw, then the rest in the rotated
+    // frame: 0.2 x + Rz(0.3) (0.1683 cos 0.3, -0.1683 sin 0.3) = 0.3683 x, Rz(0.3) Rz(-0.3) = I.
+    let xml = with(
+        r#"<joint name="boom" type="revolute">
+    <parent link="swing_link"/>"#,
+        r#"<joint name="boom_mount" type="fixed"><parent link="swing_link"/><child link="boom_mount_link"/><origin xyz="0.2 0 0" rpy="0 0 0.3"/></joint>
+  <link name="boom_mount_link"/>
+  <joint name="boom" type="revolute">
+    <parent link="boom_mount_link"/>"#,
+    )
+    .replacen(r#"<origin xyz="0.3683 0 0" rpy="0 0 0"/>"#, r#"<origin xyz="0.1607831311198395 -0.04973605078110345 0" rpy="0 0 -0.3"/>"#, 1);
+    let loaded = ArmModel::from_urdf_str(&xml, "stick_tip").unwrap();
+    let arm = ArmModel::default_arm();
+    let q = Vector3::new(0.2, 0.5, -1.0);
+    assert!((mass_matrix(&loaded, &q, 20.0) - mass_matrix(&arm, &q, 20.0)).norm() < 1e-9);
+}
