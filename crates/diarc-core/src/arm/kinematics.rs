@@ -23,12 +23,17 @@ pub struct ArmKinematics<T: Scalar> {
     pub payload: Vector3<T>,
 }
 
-/// Rotation by `angle` (rad) about the unit `axis` (Rodrigues' formula).
+/// Rotation by `angle` (rad) about the unit `axis` (Rodrigues' formula,
+/// `R = c I + s [a]x + (1 - c) a a^T`).
 #[inline(always)]
 fn axis_angle<T: Scalar>(axis: &Vector3<T>, angle: T) -> Matrix3<T> {
-    let k = axis.cross_matrix();
     let (s, c) = angle.sin_cos();
-    Matrix3::identity() + k * s + k * k * (T::one() - c)
+    let k = axis.cross_matrix() * s;
+    let mut r = axis * axis.transpose() * (T::one() - c) + k;
+    r[(0, 0)] += c;
+    r[(1, 1)] += c;
+    r[(2, 2)] += c;
+    r
 }
 
 /// Forward kinematics at joint angles `q` (rad).

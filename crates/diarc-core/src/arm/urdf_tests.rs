@@ -7,7 +7,10 @@ use super::*;
 use crate::error::ModelError;
 
 fn with(find: &str, replace: &str) -> String {
-    assert!(DEFAULT_ARM_URDF.contains(find), "test fixture: {find:?} not in the default URDF");
+    assert!(
+        DEFAULT_ARM_URDF.contains(find),
+        "test fixture: {find:?} not in the default URDF"
+    );
     DEFAULT_ARM_URDF.replacen(find, replace, 1)
 }
 
@@ -30,63 +33,104 @@ fn default_arm_loads_with_paper_masses() {
 
 #[test]
 fn missing_limit_is_rejected_naming_the_joint() {
-    let xml = with(r#"<limit lower="-0.345" upper="1.043" effort="5000" velocity="2.0"/>"#, "");
+    let xml = with(
+        r#"<limit lower="-0.345" upper="1.043" effort="5000" velocity="2.0"/>"#,
+        "",
+    );
     let e = load_err(&xml);
-    assert!(e.contains("joint[boom].limit") && e.contains("missing"), "{e}");
+    assert!(
+        e.contains("joint[boom].limit") && e.contains("missing"),
+        "{e}"
+    );
 }
 
 #[test]
 fn zero_and_negative_masses_are_rejected() {
     let e = load_err(&with(r#"<mass value="24.94"/>"#, r#"<mass value="0"/>"#));
-    assert!(e.contains("link[boom_link].inertial.mass") && e.contains("= 0"), "{e}");
+    assert!(
+        e.contains("link[boom_link].inertial.mass") && e.contains("= 0"),
+        "{e}"
+    );
     let e = load_err(&with(r#"<mass value="24.94"/>"#, r#"<mass value="-3"/>"#));
-    assert!(e.contains("link[boom_link].inertial.mass") && e.contains("-3"), "{e}");
+    assert!(
+        e.contains("link[boom_link].inertial.mass") && e.contains("-3"),
+        "{e}"
+    );
 }
 
 #[test]
 fn non_positive_definite_inertia_is_rejected() {
     let e = load_err(&with(r#"ixx="0.003936""#, r#"ixx="-0.5""#));
-    assert!(e.contains("link[stick_link].inertial.inertia") && e.contains("principal moment"), "{e}");
+    assert!(
+        e.contains("link[stick_link].inertial.inertia") && e.contains("principal moment"),
+        "{e}"
+    );
 }
 
 #[test]
 fn moving_link_without_inertial_is_rejected() {
-    let start = DEFAULT_ARM_URDF.find(r#"<link name="stick_link">"#).unwrap();
+    let start = DEFAULT_ARM_URDF
+        .find(r#"<link name="stick_link">"#)
+        .unwrap();
     let end = start + DEFAULT_ARM_URDF[start..].find("</link>").unwrap() + "</link>".len();
-    let xml = format!("{}<link name=\"stick_link\"/>{}", &DEFAULT_ARM_URDF[..start], &DEFAULT_ARM_URDF[end..]);
+    let xml = format!(
+        "{}<link name=\"stick_link\"/>{}",
+        &DEFAULT_ARM_URDF[..start],
+        &DEFAULT_ARM_URDF[end..]
+    );
     let e = load_err(&xml);
     assert!(e.contains("link[stick_link].inertial.mass"), "{e}");
 }
 
 #[test]
 fn broken_chain_names_the_missing_link() {
-    let e = load_err(&with(r#"<parent link="swing_link"/>"#, r#"<parent link="swing_lnk"/>"#));
-    assert!(e.contains("joint[boom].parent") && e.contains("swing_lnk"), "{e}");
+    let e = load_err(&with(
+        r#"<parent link="swing_link"/>"#,
+        r#"<parent link="swing_lnk"/>"#,
+    ));
+    assert!(
+        e.contains("joint[boom].parent") && e.contains("swing_lnk"),
+        "{e}"
+    );
 }
 
 #[test]
 fn cycle_is_rejected() {
     // The base becomes the child of the stick tip: no root remains.
-    let xml = with("</robot>", r#"<joint name="loop" type="fixed"><parent link="stick_tip"/><child link="base"/></joint></robot>"#);
+    let xml = with(
+        "</robot>",
+        r#"<joint name="loop" type="fixed"><parent link="stick_tip"/><child link="base"/></joint></robot>"#,
+    );
     let e = load_err(&xml);
     assert!(e.contains("root") && e.contains("cycle"), "{e}");
 }
 
 #[test]
 fn unknown_payload_frame_lists_the_links() {
-    let e = ArmModel::from_urdf_str(DEFAULT_ARM_URDF, "bucket").unwrap_err().to_string();
+    let e = ArmModel::from_urdf_str(DEFAULT_ARM_URDF, "bucket")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("bucket") && e.contains("stick_tip"), "{e}");
 }
 
 #[test]
 fn prismatic_joint_is_rejected() {
-    let e = load_err(&with(r#"<joint name="stick" type="revolute">"#, r#"<joint name="stick" type="prismatic">"#));
-    assert!(e.contains("joint[stick].type") && e.contains("prismatic"), "{e}");
+    let e = load_err(&with(
+        r#"<joint name="stick" type="revolute">"#,
+        r#"<joint name="stick" type="prismatic">"#,
+    ));
+    assert!(
+        e.contains("joint[stick].type") && e.contains("prismatic"),
+        "{e}"
+    );
 }
 
 #[test]
 fn namespaced_link_element_is_rejected() {
-    let xml = with("<robot name=\"diarc_backhoe\">", "<robot name=\"diarc_backhoe\" xmlns:diarc=\"urn:diarc\"><diarc:link name=\"ghost\"/>");
+    let xml = with(
+        "<robot name=\"diarc_backhoe\">",
+        "<robot name=\"diarc_backhoe\" xmlns:diarc=\"urn:diarc\"><diarc:link name=\"ghost\"/>",
+    );
     let e = load_err(&xml);
     assert!(e.contains("<link>") && e.contains("urn:diarc"), "{e}");
 }
@@ -99,13 +143,22 @@ fn malformed_xml_is_a_parse_error() {
 
 #[test]
 fn non_finite_values_are_rejected() {
-    let e = load_err(&with(r#"<origin xyz="0.9906 0 0" rpy="0 0 0"/>"#, r#"<origin xyz="NaN 0 0" rpy="0 0 0"/>"#));
-    assert!(e.contains("joint[stick].origin.xyz[0]") && e.contains("NaN"), "{e}");
+    let e = load_err(&with(
+        r#"<origin xyz="0.9906 0 0" rpy="0 0 0"/>"#,
+        r#"<origin xyz="NaN 0 0" rpy="0 0 0"/>"#,
+    ));
+    assert!(
+        e.contains("joint[stick].origin.xyz[0]") && e.contains("NaN"),
+        "{e}"
+    );
 }
 
 #[test]
 fn two_revolute_joints_are_not_enough() {
-    let xml = with(r#"<joint name="stick" type="revolute">"#, r#"<joint name="stick" type="fixed">"#);
+    let xml = with(
+        r#"<joint name="stick" type="revolute">"#,
+        r#"<joint name="stick" type="fixed">"#,
+    );
     let e = load_err(&xml);
     assert!(e.contains("exactly 3") && e.contains("= 2"), "{e}");
 }

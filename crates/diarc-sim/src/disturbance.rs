@@ -1,0 +1,243 @@
+//! Disturbance torque models `T(t)` (N m, per joint) acting on the arm in equation (1):
+//! constant, bounded Gaussian with nonzero mean (seeded, reproducible), step and sinusoid.
+//! The simulator samples the disturbance once per control period and holds it (zero-order hold).
+
+use diarc_core::JointVector;
+use diarc_core::error::{ModelError, check_finite, check_positive, check_range};
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+/// A disturbance torque model, as written in a scenario file (`kind = "..."`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum DisturbanceSpec {
+    /// `T = torque` (N m), the paper's constant disturbance.
+    Constant {
+        /// Torque per joint (N m).
+        torque: [f64; 3],
+    },
+    /// `T = mean + w`, `w ~ N(0, sigma^2)` per joint, truncated at `clip_sigmas` standard
+    /// deviations (by redrawing), redrawn every control period; reproducible from `seed`.
+    Gaussian {
+        /// Mean torque per joint (N m).
+        mean: [f64; 3],
+        /// Standard deviation per joint (N m).
+        sigma: [f64; 3],
+        /// Truncation bound in standard deviations (> 0).
+        clip_sigmas: f64,
+        /// Random seed.
+        seed: u64,
+    },
+    /// `T = before` for `t < time`, `after` from then on.
+    Step {
+        /// Torque before the step (N m).
+        before: [f64; 3],
+        /// Torque after the step (N m).
+        after: [f64; 3],
+        /// Step time (s).
+        time: f64,
+    },
+    /// `T = offset + amplitude sin(2 pi frequency t + phase)`.
+    Sinusoid {
+        /// Mean torque (N m).
+        offset: [f64; 3],
+        /// Amplitude (N m).
+        amplitude: [f64; 3],
+        /// Frequency (Hz).
+        frequency: f64,
+        /// Phase per joint (rad).
+        phase: [f64; 3],
+    },
+}
+
+impl Default for DisturbanceSpec {
+    fn default() -> Self {
+        Self::Constant { torque: [30.0; 3] }
+    }
+}
+
+fn check_triple(field: &str, v: &[f64; 3]) -> Result<(), ModelError> {
+    for (i, x) in v.iter().enumerate() {
+        check_finite(&format!("{field}[{i}]"), *x)?;
+    }
+    Ok(())
+}
+
+impl DisturbanceSpec {
+    /// Check every field; errors name `path.field`.
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        match self {
+            Self::Constant { torque } => check_triple(&format!("{path}.torque"), torque),
+            Self::Gaussian {
+                mean,
+                sigma,
+                clip_sigmas,
+                ..
+            } => {
+                check_triple(&format!("{path}.mean"), mean)?;
+                for (i, s) in sigma.iter().enumerate() {
+                    check_range(&format!("{path}.sigma[{i}]"), *s, 0.0, f64::MAX)?;
+                }
+                check_range(&format!("{path}.clip_sigmas"), *clip_sigmas, 0.1, 100.0).map(|_| ())
+            }
+            Self::Step {
+                before,
+                after,
+                time,
+            } => {
+                check_triple(&format!("{path}.before"), before)?;
+                check_triple(&format!("{path}.after"), after)?;
+                check_finite(&format!("{path}.time"), *time).map(|_| ())
+            }
+            Self::Sinusoid {
+                offset,
+                amplitude,
+                frequency,
+                phase,
+            } => {
+                check_triple(&format!("{path}.offset"), offset)?;
+                check_triple(&format!("{path}.amplitude"), amplitude)?;
+                check_triple(&format!("{path}.phase"), phase)?;
+                check_positive(&format!("{path}.frequency"), *frequency).map(|_| ())
+            }
+        }
+    }
+
+    /// The nominal (constant) part `Tn` of the disturbance (N m): what the estimator should
+    /// find as theta2. For the Gaussian model it is the mean; for the others, the value at 0 or
+    /// the offset.
+    pub fn nominal(&self) -> JointVector {
+        match self {
+            Self::Constant { torque } => JointVector::from(*torque),
+            Self::Gaussian { mean, .. } => JointVector::from(*mean),
+            Self::Step { before, .. } => JointVector::from(*before),
+            Self::Sinusoid { offset, .. } => JointVector::from(*offset),
+        }
+    }
+}
+
+/// A running disturbance: the spec plus its random generator. Sampling never allocates.
+#[derive(Debug, Clone)]
+pub struct DisturbanceSource {
+    spec: DisturbanceSpec,
+    rng: ChaCha8Rng,
+}
+
+impl DisturbanceSource {
+    /// Start the disturbance (the Gaussian generator is seeded from the spec).
+    pub fn new(spec: DisturbanceSpec) -> Self {
+        let seed = match &spec {
+            DisturbanceSpec::Gaussian { seed, .. } => *seed,
+            _ => 0,
+        };
+        Self {
+            spec,
+            rng: ChaCha8Rng::seed_from_u64(seed),
+        }
+    }
+
+    /// The torque (N m) for the control period starting at `t` (s). The Gaussian model draws
+    /// a new value at every call.
+    pub fn sample(&mut self, t: f64) -> JointVector {
+        match &self.spec {
+            DisturbanceSpec::Constant { torque } => JointVector::from(*torque),
+            DisturbanceSpec::Gaussian {
+                mean,
+                sigma,
+                clip_sigmas,
+                ..
+            } => JointVector::from_fn(|i, _| {
+                let w: f64 = loop {
+                    let w: f64 = StandardNormal.sample(&mut self.rng);
+                    if w.abs() <= *clip_sigmas {
+                        break w;
+                    }
+                };
+                mean[i] + sigma[i] * w
+            }),
+            DisturbanceSpec::Step {
+                before,
+                after,
+                time,
+            } => JointVector::from(if t < *time { *before } else { *after }),
+            DisturbanceSpec::Sinusoid {
+                offset,
+                amplitude,
+                frequency,
+                phase,
+            } => JointVector::from_fn(|i, _| {
+                offset[i]
+                    + amplitude[i] * (2.0 * std::f64::consts::PI * frequency * t + phase[i]).sin()
+            }),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_is_bounded_reproducible_and_has_the_given_moments() {
+        let spec = DisturbanceSpec::Gaussian {
+            mean: [30.0, -10.0, 0.0],
+            sigma: [5.0, 1.0, 2.0],
+            clip_sigmas: 3.0,
+            seed: 7,
+        };
+        let mut a = DisturbanceSource::new(spec.clone());
+        let mut b = DisturbanceSource::new(spec);
+        let n = 20_000;
+        let mut sum = JointVector::zeros();
+        let mut sum_sq = JointVector::zeros();
+        for k in 0..n {
+            let x = a.sample(k as f64 * 1e-3);
+            assert_eq!(x, b.sample(k as f64 * 1e-3), "same seed, same sequence");
+            assert!((x[0] - 30.0).abs() <= 15.0 && (x[1] + 10.0).abs() <= 3.0 && x[2].abs() <= 6.0);
+            sum += x;
+            sum_sq += x.component_mul(&x);
+        }
+        let mean = sum / n as f64;
+        let var = sum_sq / n as f64 - mean.component_mul(&mean);
+        // Truncation at 3 sigma keeps 98.7 % of the variance of the normal.
+        assert!(
+            (mean[0] - 30.0).abs() < 0.15 && (var[0].sqrt() - 5.0 * 0.9866_f64.sqrt()).abs() < 0.1,
+            "{mean} {var}"
+        );
+    }
+
+    #[test]
+    fn step_and_sinusoid_follow_their_formulas() {
+        let mut s = DisturbanceSource::new(DisturbanceSpec::Step {
+            before: [1.0; 3],
+            after: [2.0; 3],
+            time: 0.5,
+        });
+        assert_eq!(s.sample(0.49)[0], 1.0);
+        assert_eq!(s.sample(0.5)[2], 2.0);
+        let mut w = DisturbanceSource::new(DisturbanceSpec::Sinusoid {
+            offset: [1.0; 3],
+            amplitude: [2.0; 3],
+            frequency: 0.25,
+            phase: [0.0; 3],
+        });
+        assert!((w.sample(1.0)[1] - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn validation_names_the_field() {
+        let spec = DisturbanceSpec::Gaussian {
+            mean: [0.0; 3],
+            sigma: [1.0, -1.0, 1.0],
+            clip_sigmas: 3.0,
+            seed: 1,
+        };
+        let e = spec.validate("disturbance").unwrap_err().to_string();
+        assert!(
+            e.contains("disturbance.sigma[1]") && e.contains("-1"),
+            "{e}"
+        );
+    }
+}

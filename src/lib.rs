@@ -1,0 +1,5 @@
+#![doc = include_str!("../README.md")]
+//! The `diarc` facade: re-exports the workspace crates.
+
+/// Arm dynamics, hydraulics, plant and controllers (the `diarc-core` crate).
+pub use diarc_core as core;
