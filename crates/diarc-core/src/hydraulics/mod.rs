@@ -1,1 +1,46 @@
-//! placeholder module, filled by its issue
+//! Hydraulic actuators of the arm: cylinder kinematics, valve orifice flows and chamber pressure
+//! dynamics, equations (5)-(8) of Mohanty & Yao (IMECE2007-41891), with the numerical safeguards
+//! a careful plant needs.
+//!
+//! Per cylinder (cap chamber 1, rod chamber 2, extension `xL` positive outwards, gauge Pa):
+//! * kinematics: `L(q) = sqrt(a^2 + b^2 - 2 a b cos(s q + c))`, `xL = L - Lmin`,
+//!   `J = dxL/dq` (m/rad), so `xL' = J q'` and the joint torque is `J (A1 P1 - A2 P2)` (1);
+//! * (5) `V1 = Vh1 + A1 xL`, `V2 = Vh2 - A2 xL`,
+//!   `(V1/be) P1' = -A1 xL' + Q1 - Qleak`, `(V2/be) P2' = A2 xL' - Q2 + Qleak`;
+//! * (6)-(8) `Q1 = kq1 g3 xv`, `Q2 = kq2 g4 xv`, `g3 = sqrt(Ps - P1)` (xv >= 0) or
+//!   `sqrt(P1 - Pr)` (xv < 0), `g4 = sqrt(P2 - Pr)` (xv >= 0) or `sqrt(Ps - P2)` (xv < 0).
+//!
+//! Safeguards (not in the paper, all data in [`HydraulicNumerics`]): the plant's square root is
+//! regularised near zero drop, chamber pressures are held inside `[floor, ceiling]`, chamber
+//! volumes above a minimum, and end stops act beyond the stroke. Optional effects (valve lag,
+//! leakage, friction, deadband) are in [`PlantOptions`], all off by default.
+//!
+//! Joint (cylinder) order: swing, boom, stick. Defaults: [`HydraulicParams::default_arm`].
+
+pub mod actuator;
+pub mod chamber;
+pub mod cylinder;
+pub mod orifice;
+pub mod params;
+
+pub use actuator::{
+    ActuatorInputs, ActuatorOutputs, end_stop_force, evaluate_actuators, friction_force,
+    saturate_command, spool_rate, valve_opening,
+};
+pub use chamber::{
+    ChamberInputs, bound_pressure_rate, chamber_volumes, clamp_pressure, hydraulic_stiffness,
+    leakage_flow, pressure_rates,
+};
+pub use cylinder::{
+    CylinderGeometry, CylinderKinematics, extensions, moment_arm_derivatives, moment_arms,
+};
+pub use orifice::{flow_gains, load_flow_gain, regularised_root, valve_flows};
+pub use params::{CylinderParams, HydraulicNumerics, HydraulicParams, PlantOptions};
+
+// Dual-number tests need num-dual's `nalgebra` feature (it implements `RealField` for `Dual64`),
+// which the workspace manifest currently turns off (`default-features = false`). Until the
+// manifest enables it, run them with
+// `RUSTFLAGS="--cfg diarc_dual_tests" cargo test -p diarc-core --features num-dual/nalgebra`.
+#[cfg(test)]
+#[allow(unexpected_cfgs)]
+mod dual_tests;

@@ -1,0 +1,243 @@
+//! The three actuators together: valve opening, flows (6)-(8), chamber pressure rates (5) and the
+//! net rod force `F = PL - Ff + Fstop` with `PL = A1 P1 - A2 P2` (1), evaluated allocation-free
+//! for the plant derivative. The joint torque is `J F` (N m), `J = dxL/dq` diagonal.
+
+use super::chamber::{ChamberInputs, leakage_flow, pressure_rates};
+use super::orifice::valve_flows;
+use super::params::{HydraulicNumerics, HydraulicParams, PlantOptions};
+use crate::JointVector;
+
+/// Clip a valve command `u` (V) to `[-u_max, u_max]` (V).
+#[inline]
+pub fn saturate_command(command: f64, u_max: f64) -> f64 {
+    command.clamp(-u_max, u_max)
+}
+
+/// Effective valve opening (V) of the spool position `xv` (V): saturated to `u_max`, then the
+/// deadband `d` removed, `sign(xv) max(|xv| - d, 0)`; continuous and monotone.
+#[inline]
+pub fn valve_opening(spool: f64, deadband: f64, u_max: f64) -> f64 {
+    let x = saturate_command(spool, u_max);
+    x.signum() * (x.abs() - deadband).max(0.0)
+}
+
+/// Spool rate `xv' = (sat(u) - xv) / tau` (V/s) of the first-order valve lag for the command
+/// `u` (V); zero if the lag is off (`tau = 0`: the plant then uses `xv = sat(u)` directly).
+#[inline]
+pub fn spool_rate(options: &PlantOptions, u_max: f64, command: f64, spool: f64) -> f64 {
+    if options.valve_time_constant > 0.0 {
+        (saturate_command(command, u_max) - spool) / options.valve_time_constant
+    } else {
+        0.0
+    }
+}
+
+/// Rod friction force (N), acting against the rod velocity `xL'` (m/s): viscous
+/// `b xL'` plus smoothed Coulomb `Fc tanh(xL'/v)`. Subtract it from the rod force.
+#[inline]
+pub fn friction_force(options: &PlantOptions, velocity: f64) -> f64 {
+    options.viscous_friction * velocity
+        + options.coulomb_friction * (velocity / options.coulomb_smoothing_velocity).tanh()
+}
+
+/// End-of-stroke force (N, positive extends) at extension `xL` (m) and rate `xL'` (m/s): a
+/// spring-damper `k pen + c pen'` while the rod is beyond `[0, stroke]`, never pulling (it only
+/// pushes the rod back inside), zero within the stroke.
+#[inline]
+pub fn end_stop_force(numerics: &HydraulicNumerics, stroke: f64, extension: f64, rate: f64) -> f64 {
+    let (k, c) = (numerics.end_stop_stiffness, numerics.end_stop_damping);
+    if extension < 0.0 {
+        (-k * extension - c * rate).max(0.0)
+    } else if extension > stroke {
+        (-k * (extension - stroke) - c * rate).min(0.0)
+    } else {
+        0.0
+    }
+}
+
+/// Measured/integrated state the actuators need, joint order swing, boom, stick.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ActuatorInputs {
+    /// Joint angles `q`, rad.
+    pub q: JointVector,
+    /// Joint rates `q'`, rad/s.
+    pub q_dot: JointVector,
+    /// Cap-chamber pressures `P1`, Pa.
+    pub p_cap: JointVector,
+    /// Rod-chamber pressures `P2`, Pa.
+    pub p_rod: JointVector,
+    /// Spool positions `xv`, V (the command itself if there is no valve lag).
+    pub spool: JointVector,
+}
+
+/// Everything the plant needs (and a logger may want) from the three actuators.
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
+pub struct ActuatorOutputs {
+    /// Extensions `xL`, m.
+    pub extension: JointVector,
+    /// Extension rates `xL' = J q'`, m/s.
+    pub extension_rate: JointVector,
+    /// Moment arms `J = dxL/dq`, m/rad.
+    pub moment_arm: JointVector,
+    /// Effective valve openings (saturation and deadband applied), V.
+    pub opening: JointVector,
+    /// Valve flows `Q1` into the cap chambers, m^3/s.
+    pub flow_cap: JointVector,
+    /// Valve flows `Q2` out of the rod chambers, m^3/s.
+    pub flow_rod: JointVector,
+    /// Internal leakage from cap to rod chamber, m^3/s.
+    pub leakage: JointVector,
+    /// Pressure forces `PL = A1 P1 - A2 P2`, N.
+    pub pressure_force: JointVector,
+    /// Net rod forces `PL - Ff + Fstop`, N (positive extends).
+    pub rod_force: JointVector,
+    /// Joint torques `J F`, N m (the `J^T (A1 P1 - A2 P2)` term of (1), plus friction and stops).
+    pub joint_torque: JointVector,
+    /// Cap-pressure rates `P1'`, Pa/s (5).
+    pub p_cap_rate: JointVector,
+    /// Rod-pressure rates `P2'`, Pa/s (5).
+    pub p_rod_rate: JointVector,
+}
+
+/// Evaluate the three actuators at `inputs`: forces (1), flows (6)-(8), pressure rates (5).
+/// Allocation-free; never fails (non-finite inputs propagate as NaN).
+pub fn evaluate_actuators(
+    params: &HydraulicParams,
+    options: &PlantOptions,
+    inputs: &ActuatorInputs,
+) -> ActuatorOutputs {
+    let mut out = ActuatorOutputs::default();
+    for i in 0..3 {
+        let cyl = &params.cylinders[i];
+        let kin = cyl.geometry.kinematics(inputs.q[i]);
+        let (x, j) = (kin.extension, kin.moment_arm);
+        let xd = j * inputs.q_dot[i];
+        let (p1, p2) = (inputs.p_cap[i], inputs.p_rod[i]);
+        let opening = valve_opening(
+            inputs.spool[i],
+            options.valve_deadband,
+            params.input_saturation,
+        );
+        let (q1, q2) = valve_flows(params, cyl, p1, p2, opening);
+        let leak = leakage_flow(options.internal_leakage, p1, p2);
+        let chamber = ChamberInputs {
+            extension: x,
+            extension_rate: xd,
+            p_cap: p1,
+            p_rod: p2,
+            flow_cap: q1,
+            flow_rod: q2,
+            leakage: leak,
+        };
+        let (r1, r2) = pressure_rates(cyl, params.bulk_modulus, &params.numerics, &chamber);
+        let pl = cyl.area_cap * p1 - cyl.area_rod * p2;
+        let force = pl - friction_force(options, xd)
+            + end_stop_force(&params.numerics, cyl.geometry.stroke, x, xd);
+        out.extension[i] = x;
+        out.extension_rate[i] = xd;
+        out.moment_arm[i] = j;
+        out.opening[i] = opening;
+        out.flow_cap[i] = q1;
+        out.flow_rod[i] = q2;
+        out.leakage[i] = leak;
+        out.pressure_force[i] = pl;
+        out.rod_force[i] = force;
+        out.joint_torque[i] = j * force;
+        out.p_cap_rate[i] = r1;
+        out.p_rod_rate[i] = r2;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn inputs() -> ActuatorInputs {
+        ActuatorInputs {
+            q: JointVector::new(0.0, 0.35, -1.4),
+            q_dot: JointVector::zeros(),
+            p_cap: JointVector::new(2e6, 2.5e6, 1e6),
+            p_rod: JointVector::new(1e6, 1e6, 2e6),
+            spool: JointVector::zeros(),
+        }
+    }
+
+    #[test]
+    fn closed_valve_at_rest_is_static() {
+        let p = HydraulicParams::default_arm();
+        let out = evaluate_actuators(&p, &PlantOptions::default(), &inputs());
+        assert_eq!(out.p_cap_rate, JointVector::zeros());
+        assert_eq!(out.p_rod_rate, JointVector::zeros());
+        for i in 0..3 {
+            let c = &p.cylinders[i];
+            let pl = c.area_cap * inputs().p_cap[i] - c.area_rod * inputs().p_rod[i];
+            assert_eq!(out.pressure_force[i], pl);
+            assert_eq!(out.rod_force[i], pl);
+            assert_eq!(out.joint_torque[i], out.moment_arm[i] * pl);
+            assert!(out.extension[i] > 0.0 && out.extension[i] < c.geometry.stroke);
+        }
+    }
+
+    #[test]
+    fn opening_saturates_and_removes_deadband() {
+        assert_eq!(valve_opening(12.0, 0.0, 10.0), 10.0);
+        assert_eq!(valve_opening(-12.0, 0.5, 10.0), -9.5);
+        assert_eq!(valve_opening(0.3, 0.5, 10.0), 0.0);
+        assert_eq!(valve_opening(-0.3, 0.5, 10.0), 0.0);
+        assert_eq!(valve_opening(2.0, 0.5, 10.0), 1.5);
+        let o = PlantOptions {
+            valve_time_constant: 0.01,
+            ..PlantOptions::default()
+        };
+        assert_eq!(spool_rate(&o, 10.0, 20.0, 5.0), 500.0);
+        assert_eq!(spool_rate(&PlantOptions::default(), 10.0, 20.0, 5.0), 0.0);
+    }
+
+    #[test]
+    fn friction_opposes_motion() {
+        let o = PlantOptions {
+            viscous_friction: 1e3,
+            coulomb_friction: 200.0,
+            ..PlantOptions::default()
+        };
+        assert_eq!(friction_force(&o, 0.0), 0.0);
+        let f = friction_force(&o, 0.1);
+        assert!((f - (100.0 + 200.0 * 100f64.tanh())).abs() < 1e-9);
+        assert_eq!(friction_force(&o, -0.1), -f);
+        let mut inp = inputs();
+        inp.q_dot = JointVector::new(0.1, 0.1, 0.1);
+        let out = evaluate_actuators(&HydraulicParams::default_arm(), &o, &inp);
+        for i in 0..3 {
+            let loss = out.pressure_force[i] - out.rod_force[i];
+            assert!(loss * out.extension_rate[i] > 0.0);
+        }
+    }
+
+    #[test]
+    fn end_stops_push_back_inside_only() {
+        let n = HydraulicParams::default_arm().numerics;
+        assert_eq!(end_stop_force(&n, 0.3, 0.1, 1.0), 0.0);
+        assert_eq!(
+            end_stop_force(&n, 0.3, -1e-3, 0.0),
+            n.end_stop_stiffness * 1e-3
+        );
+        let f = end_stop_force(&n, 0.3, 0.301, 0.0);
+        assert!((f + n.end_stop_stiffness * 1e-3).abs() < 1e-6, "{f}");
+        // Leaving the stop fast: the damper would pull, the force is clipped to zero.
+        assert_eq!(end_stop_force(&n, 0.3, -1e-4, 10.0), 0.0);
+        assert_eq!(end_stop_force(&n, 0.3, 0.3001, -10.0), 0.0);
+    }
+
+    #[test]
+    fn opening_valve_extends_cylinder() {
+        let p = HydraulicParams::default_arm();
+        let mut inp = inputs();
+        inp.spool = JointVector::new(2.0, 2.0, 2.0);
+        let out = evaluate_actuators(&p, &PlantOptions::default(), &inp);
+        for i in 0..3 {
+            assert!(out.flow_cap[i] > 0.0 && out.flow_rod[i] > 0.0);
+            assert!(out.p_cap_rate[i] > 0.0 && out.p_rod_rate[i] < 0.0);
+        }
+    }
+}

@@ -1,0 +1,320 @@
+//! Hydraulic parameters: supply, fluid, the three cylinders and valves of (5)-(8), the numerical
+//! safeguards of the plant, and the optional plant effects the paper leaves out.
+//!
+//! The default values are data (`data/default_hydraulics.toml`, embedded), not code.
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use super::cylinder::CylinderGeometry;
+use crate::error::{ModelError, check_finite, check_positive, check_range};
+
+/// Joint (and cylinder) names in joint order, used in the data file and in error paths.
+const JOINT_NAMES: [&str; 3] = ["swing", "boom", "stick"];
+
+/// The embedded default data file.
+const DEFAULT_TOML: &str = include_str!("../../data/default_hydraulics.toml");
+
+/// Supply, fluid, cylinders and valves of the arm (equations (5)-(8)). Pressures are gauge, Pa.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HydraulicParams {
+    /// `Ps`: pump supply pressure, Pa.
+    pub supply_pressure: f64,
+    /// `Pr`: tank (return) pressure, Pa.
+    pub return_pressure: f64,
+    /// `be`: effective bulk modulus of oil, hoses and cylinder walls, Pa.
+    pub bulk_modulus: f64,
+    /// Valve command limit: `|u| <= input_saturation`, V.
+    pub input_saturation: f64,
+    /// Cylinders in joint order swing, boom, stick (in the file: `[cylinder.swing]`, ...).
+    #[serde(
+        rename = "cylinder",
+        serialize_with = "ser_named",
+        deserialize_with = "de_named"
+    )]
+    pub cylinders: [CylinderParams; 3],
+    /// Numerical safeguards of the plant model.
+    pub numerics: HydraulicNumerics,
+}
+
+/// One cylinder and the valve that drives it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CylinderParams {
+    /// Mounting triangle (law of cosines).
+    pub geometry: CylinderGeometry,
+    /// `A1`: cap-side (head) piston area, m^2.
+    pub area_cap: f64,
+    /// `A2`: rod-side annulus area, m^2 (`A2 < A1`).
+    pub area_rod: f64,
+    /// `Vh1`: cap-chamber volume at `xL = 0`, hoses included, m^3.
+    pub dead_volume_cap: f64,
+    /// `Vh2`: rod-chamber volume at `xL = 0`, hoses included, m^3.
+    pub dead_volume_rod: f64,
+    /// `kq1`: cap-side valve flow gain, m^3/(s sqrt(Pa) V) (6).
+    pub kq_cap: f64,
+    /// `kq2`: rod-side valve flow gain, m^3/(s sqrt(Pa) V) (7).
+    pub kq_rod: f64,
+}
+
+/// Numerical safeguards: none of these is in the paper; see `ecosystem.md`, hydraulic numerics.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HydraulicNumerics {
+    /// `dp0`: transition pressure of the regularised orifice root, Pa. Below `|dp| ~ dp0` the
+    /// flow is laminar-like (finite slope `1/sqrt(dp0)` at 0); at `|dp| >= 10 dp0` it is within
+    /// 0.25 % of `sqrt|dp|`.
+    pub orifice_transition_pressure: f64,
+    /// Smallest pressure drop the controller's flow inversion (33) assumes, Pa, so that its
+    /// divisor `sqrt(dp)` never vanishes.
+    pub inversion_min_pressure_drop: f64,
+    /// Lowest chamber pressure (cavitation / vapour pressure, gauge), Pa; below `Pr`.
+    pub pressure_floor: f64,
+    /// Highest chamber pressure (relief setting), Pa; above `Ps`.
+    pub pressure_ceiling: f64,
+    /// Smallest chamber volume the pressure dynamics divide by, m^3.
+    pub min_chamber_volume: f64,
+    /// Stiffness of the mechanical end stops at `xL = 0` and `xL = stroke`, N/m.
+    pub end_stop_stiffness: f64,
+    /// Damping of the end stops while in contact, N s/m.
+    pub end_stop_damping: f64,
+}
+
+/// Plant effects the paper's model leaves out; all off by default (zero).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlantOptions {
+    /// First-order valve lag `tau xv' = u - xv`, s; 0 = ideal valve (`xv = u`).
+    pub valve_time_constant: f64,
+    /// `Cl`: internal (cross-piston) leakage coefficient, `Qleak = Cl (P1 - P2)`, m^3/(s Pa).
+    pub internal_leakage: f64,
+    /// Viscous friction at the rod, N s/m.
+    pub viscous_friction: f64,
+    /// Coulomb friction force at the rod, N.
+    pub coulomb_friction: f64,
+    /// Velocity scale of the smoothed Coulomb law `Fc tanh(xL'/v)`, m/s (> 0).
+    pub coulomb_smoothing_velocity: f64,
+    /// Valve deadband: `|xv|` below it gives no opening, V.
+    pub valve_deadband: f64,
+}
+
+impl Default for PlantOptions {
+    fn default() -> Self {
+        Self {
+            valve_time_constant: 0.0,
+            internal_leakage: 0.0,
+            viscous_friction: 0.0,
+            coulomb_friction: 0.0,
+            coulomb_smoothing_velocity: 1e-3,
+            valve_deadband: 0.0,
+        }
+    }
+}
+
+impl HydraulicParams {
+    /// The default arm's hydraulics (`data/default_hydraulics.toml`, embedded).
+    pub fn default_arm() -> Self {
+        Self::from_toml_str(DEFAULT_TOML).expect("embedded default_hydraulics.toml is valid")
+    }
+
+    /// Parse and validate TOML text in the format of `data/default_hydraulics.toml`.
+    pub fn from_toml_str(text: &str) -> Result<Self, ModelError> {
+        let params: Self = toml::from_str(text).map_err(|e| ModelError::DataParse {
+            source_name: "hydraulic parameters (TOML)".to_string(),
+            message: e.to_string(),
+        })?;
+        params.validate()?;
+        Ok(params)
+    }
+
+    /// The three mounting triangles in joint order.
+    pub fn geometry(&self) -> [CylinderGeometry; 3] {
+        self.cylinders.map(|c| c.geometry)
+    }
+
+    /// Check every field; errors name the dotted path (`hydraulics.cylinder[boom].area_rod`).
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let n = &self.numerics;
+        let (ps, pr) = (self.supply_pressure, self.return_pressure);
+        check_finite("hydraulics.return_pressure", pr)?;
+        check_finite("hydraulics.numerics.pressure_floor", n.pressure_floor)?;
+        check_range(
+            "hydraulics.numerics.pressure_floor",
+            n.pressure_floor,
+            f64::MIN,
+            pr,
+        )?;
+        check_range("hydraulics.supply_pressure", ps, pr, f64::MAX)?;
+        if ps == pr {
+            return Err(ModelError::invalid(
+                "hydraulics.supply_pressure",
+                ps,
+                "above return_pressure",
+            ));
+        }
+        if n.pressure_floor == pr {
+            return Err(ModelError::invalid(
+                "hydraulics.numerics.pressure_floor",
+                n.pressure_floor,
+                "below return_pressure",
+            ));
+        }
+        check_range(
+            "hydraulics.numerics.pressure_ceiling",
+            n.pressure_ceiling,
+            ps,
+            f64::MAX,
+        )?;
+        if n.pressure_ceiling == ps {
+            return Err(ModelError::invalid(
+                "hydraulics.numerics.pressure_ceiling",
+                n.pressure_ceiling,
+                "above supply_pressure",
+            ));
+        }
+        check_positive("hydraulics.bulk_modulus", self.bulk_modulus)?;
+        check_positive("hydraulics.input_saturation", self.input_saturation)?;
+        check_positive(
+            "hydraulics.numerics.orifice_transition_pressure",
+            n.orifice_transition_pressure,
+        )?;
+        check_positive(
+            "hydraulics.numerics.inversion_min_pressure_drop",
+            n.inversion_min_pressure_drop,
+        )?;
+        check_positive(
+            "hydraulics.numerics.min_chamber_volume",
+            n.min_chamber_volume,
+        )?;
+        check_range(
+            "hydraulics.numerics.end_stop_stiffness",
+            n.end_stop_stiffness,
+            0.0,
+            f64::MAX,
+        )?;
+        check_range(
+            "hydraulics.numerics.end_stop_damping",
+            n.end_stop_damping,
+            0.0,
+            f64::MAX,
+        )?;
+        for (c, name) in self.cylinders.iter().zip(JOINT_NAMES) {
+            c.validate(
+                &format!("hydraulics.cylinder[{name}]"),
+                n.min_chamber_volume,
+            )?;
+        }
+        Ok(())
+    }
+}
+
+impl CylinderParams {
+    /// Check this cylinder; `path` prefixes field names, `min_volume` (m^3) is the smallest
+    /// allowed chamber volume over the stroke.
+    pub fn validate(&self, path: &str, min_volume: f64) -> Result<(), ModelError> {
+        self.geometry.validate(&format!("{path}.geometry"))?;
+        check_positive(&format!("{path}.area_cap"), self.area_cap)?;
+        check_positive(&format!("{path}.area_rod"), self.area_rod)?;
+        if self.area_rod >= self.area_cap {
+            return Err(ModelError::invalid(
+                format!("{path}.area_rod"),
+                self.area_rod,
+                format!("below area_cap = {}", self.area_cap),
+            ));
+        }
+        check_positive(&format!("{path}.dead_volume_cap"), self.dead_volume_cap)?;
+        check_positive(&format!("{path}.dead_volume_rod"), self.dead_volume_rod)?;
+        // The rod chamber must keep a positive volume at full stroke: V2 = Vh2 - A2 stroke.
+        let v2_end = self.dead_volume_rod - self.area_rod * self.geometry.stroke;
+        if v2_end < min_volume {
+            return Err(ModelError::invalid(
+                format!("{path}.dead_volume_rod"),
+                self.dead_volume_rod,
+                format!(
+                    "at least area_rod * stroke + min_chamber_volume = {}",
+                    self.area_rod * self.geometry.stroke + min_volume
+                ),
+            ));
+        }
+        check_positive(&format!("{path}.kq_cap"), self.kq_cap)?;
+        check_positive(&format!("{path}.kq_rod"), self.kq_rod)?;
+        Ok(())
+    }
+}
+
+impl PlantOptions {
+    /// Check every option (finite, non-negative, smoothing velocity positive, deadband below
+    /// the input saturation `u_max`, V).
+    pub fn validate(&self, u_max: f64) -> Result<(), ModelError> {
+        let m = f64::MAX;
+        check_range(
+            "plant_options.valve_time_constant",
+            self.valve_time_constant,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.internal_leakage",
+            self.internal_leakage,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.viscous_friction",
+            self.viscous_friction,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.coulomb_friction",
+            self.coulomb_friction,
+            0.0,
+            m,
+        )?;
+        check_positive(
+            "plant_options.coulomb_smoothing_velocity",
+            self.coulomb_smoothing_velocity,
+        )?;
+        check_range(
+            "plant_options.valve_deadband",
+            self.valve_deadband,
+            0.0,
+            u_max,
+        )?;
+        if self.valve_deadband >= u_max {
+            return Err(ModelError::invalid(
+                "plant_options.valve_deadband",
+                self.valve_deadband,
+                format!("below input_saturation = {u_max}"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The file form of the cylinder array: one named table per joint.
+#[derive(Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Named<T> {
+    swing: T,
+    boom: T,
+    stick: T,
+}
+
+fn ser_named<S: Serializer>(c: &[CylinderParams; 3], s: S) -> Result<S::Ok, S::Error> {
+    Named {
+        swing: c[0],
+        boom: c[1],
+        stick: c[2],
+    }
+    .serialize(s)
+}
+
+fn de_named<'de, D: Deserializer<'de>>(d: D) -> Result<[CylinderParams; 3], D::Error> {
+    let n = Named::<CylinderParams>::deserialize(d)?;
+    Ok([n.swing, n.boom, n.stick])
+}
+
+#[cfg(test)]
+#[path = "params_tests.rs"]
+mod tests;

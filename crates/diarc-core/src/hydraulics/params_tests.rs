@@ -1,0 +1,235 @@
+use super::*;
+
+fn rejects(mutate: impl FnOnce(&mut HydraulicParams), field: &str) {
+    let mut p = HydraulicParams::default_arm();
+    mutate(&mut p);
+    let text = p.validate().expect_err(field).to_string();
+    assert!(
+        text.contains(field),
+        "expected an error naming {field}, got: {text}"
+    );
+}
+
+#[test]
+fn embedded_default_parses_and_validates() {
+    let p = HydraulicParams::from_toml_str(DEFAULT_TOML).unwrap();
+    assert_eq!(p, HydraulicParams::default_arm());
+    assert_eq!(p.supply_pressure, 6.9e6);
+    assert_eq!(p.cylinders[2].geometry.sign, -1);
+    assert_eq!(p.cylinders[1].dead_volume_cap, 5.2125e-4);
+}
+
+#[test]
+fn strokes_follow_from_dead_volumes() {
+    // default-model.md: stroke = (Vh2 - Vh1) / A2 (xL = 0 fully retracted, equal hoses).
+    for c in HydraulicParams::default_arm().cylinders {
+        let inferred = (c.dead_volume_rod - c.dead_volume_cap) / c.area_rod;
+        assert!(
+            (inferred - c.geometry.stroke).abs() < 1e-4,
+            "{inferred} vs {}",
+            c.geometry.stroke
+        );
+    }
+}
+
+#[test]
+fn toml_round_trip_is_identity() {
+    let p = HydraulicParams::default_arm();
+    let text = toml::to_string(&p).unwrap();
+    assert_eq!(HydraulicParams::from_toml_str(&text).unwrap(), p);
+}
+
+#[test]
+fn unknown_and_missing_fields_are_parse_errors() {
+    let extra = format!("{DEFAULT_TOML}\nbogus = 1\n");
+    assert!(matches!(
+        HydraulicParams::from_toml_str(&extra),
+        Err(ModelError::DataParse { .. })
+    ));
+    let missing = DEFAULT_TOML.replace("bulk_modulus = 2.7148e8", "");
+    let e = HydraulicParams::from_toml_str(&missing).unwrap_err();
+    assert!(matches!(e, ModelError::DataParse { .. }) && e.to_string().contains("bulk_modulus"));
+    let renamed = DEFAULT_TOML.replace("[cylinder.stick]", "[cylinder.arm]");
+    assert!(matches!(
+        HydraulicParams::from_toml_str(&renamed),
+        Err(ModelError::DataParse { .. })
+    ));
+}
+
+#[test]
+fn validate_rejects_each_bad_field_by_name() {
+    rejects(
+        |p| p.cylinders[1].area_rod = -1e-3,
+        "hydraulics.cylinder[boom].area_rod",
+    );
+    rejects(
+        |p| p.cylinders[0].area_rod = p.cylinders[0].area_cap,
+        "hydraulics.cylinder[swing].area_rod",
+    );
+    rejects(
+        |p| p.cylinders[2].area_cap = f64::NAN,
+        "hydraulics.cylinder[stick].area_cap",
+    );
+    rejects(
+        |p| p.cylinders[2].dead_volume_cap = 0.0,
+        "hydraulics.cylinder[stick].dead_volume_cap",
+    );
+    rejects(
+        |p| p.cylinders[2].dead_volume_rod = 1e-4,
+        "hydraulics.cylinder[stick].dead_volume_rod",
+    );
+    rejects(
+        |p| p.cylinders[0].kq_cap = 0.0,
+        "hydraulics.cylinder[swing].kq_cap",
+    );
+    rejects(
+        |p| p.cylinders[0].kq_rod = f64::INFINITY,
+        "hydraulics.cylinder[swing].kq_rod",
+    );
+    rejects(
+        |p| p.cylinders[1].geometry.stroke = 0.0,
+        "hydraulics.cylinder[boom].geometry.stroke",
+    );
+    rejects(
+        |p| p.cylinders[1].geometry.b = f64::NAN,
+        "hydraulics.cylinder[boom].geometry.b",
+    );
+    rejects(
+        |p| p.cylinders[1].geometry.offset = f64::NAN,
+        "hydraulics.cylinder[boom].geometry.offset",
+    );
+    rejects(
+        |p| p.supply_pressure = p.return_pressure,
+        "hydraulics.supply_pressure",
+    );
+    rejects(|p| p.supply_pressure = -1.0, "hydraulics.supply_pressure");
+    rejects(
+        |p| p.supply_pressure = f64::NAN,
+        "hydraulics.supply_pressure",
+    );
+    rejects(
+        |p| p.return_pressure = f64::NAN,
+        "hydraulics.return_pressure",
+    );
+    rejects(|p| p.bulk_modulus = 0.0, "hydraulics.bulk_modulus");
+    rejects(
+        |p| p.input_saturation = -10.0,
+        "hydraulics.input_saturation",
+    );
+    rejects(
+        |p| p.numerics.pressure_floor = 1.0,
+        "hydraulics.numerics.pressure_floor",
+    );
+    rejects(
+        |p| p.numerics.pressure_floor = 0.0,
+        "hydraulics.numerics.pressure_floor",
+    );
+    rejects(
+        |p| p.numerics.pressure_ceiling = 6.9e6,
+        "hydraulics.numerics.pressure_ceiling",
+    );
+    rejects(
+        |p| p.numerics.pressure_ceiling = f64::NAN,
+        "hydraulics.numerics.pressure_ceiling",
+    );
+    rejects(
+        |p| p.numerics.orifice_transition_pressure = 0.0,
+        "orifice_transition_pressure",
+    );
+    rejects(
+        |p| p.numerics.inversion_min_pressure_drop = -1.0,
+        "inversion_min_pressure_drop",
+    );
+    rejects(
+        |p| p.numerics.min_chamber_volume = 0.0,
+        "hydraulics.numerics.min_chamber_volume",
+    );
+    rejects(
+        |p| p.numerics.end_stop_stiffness = -1.0,
+        "hydraulics.numerics.end_stop_stiffness",
+    );
+    rejects(
+        |p| p.numerics.end_stop_damping = f64::NAN,
+        "hydraulics.numerics.end_stop_damping",
+    );
+}
+
+#[test]
+fn error_message_carries_the_value() {
+    let mut p = HydraulicParams::default_arm();
+    p.cylinders[1].area_rod = -0.5;
+    let text = p.validate().unwrap_err().to_string();
+    assert!(text.contains("-0.5"), "{text}");
+}
+
+#[test]
+fn plant_options_default_off_and_validated() {
+    let o = PlantOptions::default();
+    assert_eq!(o.validate(10.0), Ok(()));
+    assert_eq!(
+        (
+            o.valve_time_constant,
+            o.internal_leakage,
+            o.viscous_friction
+        ),
+        (0.0, 0.0, 0.0)
+    );
+    assert_eq!((o.coulomb_friction, o.valve_deadband), (0.0, 0.0));
+    let partial: PlantOptions = toml::from_str("viscous_friction = 500.0").unwrap();
+    assert_eq!(
+        partial,
+        PlantOptions {
+            viscous_friction: 500.0,
+            ..o
+        }
+    );
+    assert!(toml::from_str::<PlantOptions>("friction = 1.0").is_err());
+    let cases: [(PlantOptions, &str); 6] = [
+        (
+            PlantOptions {
+                valve_time_constant: -1e-3,
+                ..o
+            },
+            "plant_options.valve_time_constant",
+        ),
+        (
+            PlantOptions {
+                internal_leakage: f64::NAN,
+                ..o
+            },
+            "plant_options.internal_leakage",
+        ),
+        (
+            PlantOptions {
+                viscous_friction: -1.0,
+                ..o
+            },
+            "plant_options.viscous_friction",
+        ),
+        (
+            PlantOptions {
+                coulomb_friction: -1.0,
+                ..o
+            },
+            "plant_options.coulomb_friction",
+        ),
+        (
+            PlantOptions {
+                coulomb_smoothing_velocity: 0.0,
+                ..o
+            },
+            "plant_options.coulomb_smoothing_velocity",
+        ),
+        (
+            PlantOptions {
+                valve_deadband: 10.0,
+                ..o
+            },
+            "plant_options.valve_deadband",
+        ),
+    ];
+    for (bad, field) in cases {
+        let text = bad.validate(10.0).expect_err(field).to_string();
+        assert!(text.contains(field), "{text}");
+    }
+}
