@@ -3,8 +3,9 @@
 //! for the plant derivative. The joint torque is `J F` (N m), `J = dxL/dq` diagonal.
 
 use super::chamber::{ChamberInputs, leakage_flow, pressure_rates};
+use super::options::PlantOptions;
 use super::orifice::valve_flows;
-use super::params::{HydraulicNumerics, HydraulicParams, PlantOptions};
+use super::params::{HydraulicNumerics, HydraulicParams};
 use crate::JointVector;
 
 /// Clip a valve command `u` (V) to `[-u_max, u_max]` (V).

@@ -20,6 +20,7 @@
 pub mod actuator;
 pub mod chamber;
 pub mod cylinder;
+pub mod options;
 pub mod orifice;
 pub mod params;
 
@@ -34,8 +35,9 @@ pub use chamber::{
 pub use cylinder::{
     CylinderGeometry, CylinderKinematics, extensions, moment_arm_derivatives, moment_arms,
 };
+pub use options::PlantOptions;
 pub use orifice::{flow_gains, load_flow_gain, regularised_root, valve_flows};
-pub use params::{CylinderParams, HydraulicNumerics, HydraulicParams, PlantOptions};
+pub use params::{CylinderParams, HydraulicNumerics, HydraulicParams};
 
 // Dual-number tests need num-dual's `nalgebra` feature (it implements `RealField` for `Dual64`),
 // which the workspace manifest currently turns off (`default-features = false`). Until the

@@ -1,5 +1,5 @@
-//! Hydraulic parameters: supply, fluid, the three cylinders and valves of (5)-(8), the numerical
-//! safeguards of the plant, and the optional plant effects the paper leaves out.
+//! Hydraulic parameters: supply, fluid, the three cylinders and valves of (5)-(8) and the
+//! numerical safeguards of the plant.
 //!
 //! The default values are data (`data/default_hydraulics.toml`, embedded), not code.
 
@@ -80,37 +80,6 @@ pub struct HydraulicNumerics {
     pub end_stop_damping: f64,
 }
 
-/// Plant effects the paper's model leaves out; all off by default (zero).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct PlantOptions {
-    /// First-order valve lag `tau xv' = u - xv`, s; 0 = ideal valve (`xv = u`).
-    pub valve_time_constant: f64,
-    /// `Cl`: internal (cross-piston) leakage coefficient, `Qleak = Cl (P1 - P2)`, m^3/(s Pa).
-    pub internal_leakage: f64,
-    /// Viscous friction at the rod, N s/m.
-    pub viscous_friction: f64,
-    /// Coulomb friction force at the rod, N.
-    pub coulomb_friction: f64,
-    /// Velocity scale of the smoothed Coulomb law `Fc tanh(xL'/v)`, m/s (> 0).
-    pub coulomb_smoothing_velocity: f64,
-    /// Valve deadband: `|xv|` below it gives no opening, V.
-    pub valve_deadband: f64,
-}
-
-impl Default for PlantOptions {
-    fn default() -> Self {
-        Self {
-            valve_time_constant: 0.0,
-            internal_leakage: 0.0,
-            viscous_friction: 0.0,
-            coulomb_friction: 0.0,
-            coulomb_smoothing_velocity: 1e-3,
-            valve_deadband: 0.0,
-        }
-    }
-}
-
 impl HydraulicParams {
     /// The default arm's hydraulics (`data/default_hydraulics.toml`, embedded).
     pub fn default_arm() -> Self {
@@ -136,42 +105,25 @@ impl HydraulicParams {
     pub fn validate(&self) -> Result<(), ModelError> {
         let n = &self.numerics;
         let (ps, pr) = (self.supply_pressure, self.return_pressure);
+        // Pressures: floor < Pr < Ps < ceiling (all finite).
+        let floor = n.pressure_floor;
         check_finite("hydraulics.return_pressure", pr)?;
-        check_finite("hydraulics.numerics.pressure_floor", n.pressure_floor)?;
-        check_range(
+        check_finite("hydraulics.supply_pressure", ps)?;
+        check_finite("hydraulics.numerics.pressure_floor", floor)?;
+        check_finite("hydraulics.numerics.pressure_ceiling", n.pressure_ceiling)?;
+        strictly_below(
             "hydraulics.numerics.pressure_floor",
-            n.pressure_floor,
-            f64::MIN,
+            floor,
+            "return_pressure",
             pr,
         )?;
-        check_range("hydraulics.supply_pressure", ps, pr, f64::MAX)?;
-        if ps == pr {
-            return Err(ModelError::invalid(
-                "hydraulics.supply_pressure",
-                ps,
-                "above return_pressure",
-            ));
-        }
-        if n.pressure_floor == pr {
-            return Err(ModelError::invalid(
-                "hydraulics.numerics.pressure_floor",
-                n.pressure_floor,
-                "below return_pressure",
-            ));
-        }
-        check_range(
+        strictly_above("hydraulics.supply_pressure", ps, "return_pressure", pr)?;
+        strictly_above(
             "hydraulics.numerics.pressure_ceiling",
             n.pressure_ceiling,
+            "supply_pressure",
             ps,
-            f64::MAX,
         )?;
-        if n.pressure_ceiling == ps {
-            return Err(ModelError::invalid(
-                "hydraulics.numerics.pressure_ceiling",
-                n.pressure_ceiling,
-                "above supply_pressure",
-            ));
-        }
         check_positive("hydraulics.bulk_modulus", self.bulk_modulus)?;
         check_positive("hydraulics.input_saturation", self.input_saturation)?;
         check_positive(
@@ -242,53 +194,27 @@ impl CylinderParams {
     }
 }
 
-impl PlantOptions {
-    /// Check every option (finite, non-negative, smoothing velocity positive, deadband below
-    /// the input saturation `u_max`, V).
-    pub fn validate(&self, u_max: f64) -> Result<(), ModelError> {
-        let m = f64::MAX;
-        check_range(
-            "plant_options.valve_time_constant",
-            self.valve_time_constant,
-            0.0,
-            m,
-        )?;
-        check_range(
-            "plant_options.internal_leakage",
-            self.internal_leakage,
-            0.0,
-            m,
-        )?;
-        check_range(
-            "plant_options.viscous_friction",
-            self.viscous_friction,
-            0.0,
-            m,
-        )?;
-        check_range(
-            "plant_options.coulomb_friction",
-            self.coulomb_friction,
-            0.0,
-            m,
-        )?;
-        check_positive(
-            "plant_options.coulomb_smoothing_velocity",
-            self.coulomb_smoothing_velocity,
-        )?;
-        check_range(
-            "plant_options.valve_deadband",
-            self.valve_deadband,
-            0.0,
-            u_max,
-        )?;
-        if self.valve_deadband >= u_max {
-            return Err(ModelError::invalid(
-                "plant_options.valve_deadband",
-                self.valve_deadband,
-                format!("below input_saturation = {u_max}"),
-            ));
-        }
+fn strictly_below(field: &str, value: f64, bound_name: &str, bound: f64) -> Result<(), ModelError> {
+    if value < bound {
         Ok(())
+    } else {
+        Err(ModelError::invalid(
+            field,
+            value,
+            format!("below {bound_name} = {bound}"),
+        ))
+    }
+}
+
+fn strictly_above(field: &str, value: f64, bound_name: &str, bound: f64) -> Result<(), ModelError> {
+    if value > bound {
+        Ok(())
+    } else {
+        Err(ModelError::invalid(
+            field,
+            value,
+            format!("above {bound_name} = {bound}"),
+        ))
     }
 }
 

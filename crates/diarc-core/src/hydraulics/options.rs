@@ -1,0 +1,165 @@
+//! Optional plant effects the paper's model leaves out (valve lag, internal leakage, rod
+//! friction, valve deadband); all off by default, so the default plant is the paper's (5)-(8).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ModelError, check_positive, check_range};
+
+/// Plant effects the paper's model leaves out. Default: every effect off (its coefficient
+/// zero); the smoothing velocity 1e-3 m/s only matters once Coulomb friction is on.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PlantOptions {
+    /// First-order valve lag `tau xv' = u - xv`, s; 0 = ideal valve (`xv = u`).
+    pub valve_time_constant: f64,
+    /// `Cl`: internal (cross-piston) leakage coefficient, `Qleak = Cl (P1 - P2)`, m^3/(s Pa).
+    pub internal_leakage: f64,
+    /// Viscous friction at the rod, N s/m.
+    pub viscous_friction: f64,
+    /// Coulomb friction force at the rod, N.
+    pub coulomb_friction: f64,
+    /// Velocity scale of the smoothed Coulomb law `Fc tanh(xL'/v)`, m/s (> 0).
+    pub coulomb_smoothing_velocity: f64,
+    /// Valve deadband: `|xv|` below it gives no opening, V.
+    pub valve_deadband: f64,
+}
+
+impl Default for PlantOptions {
+    fn default() -> Self {
+        Self {
+            valve_time_constant: 0.0,
+            internal_leakage: 0.0,
+            viscous_friction: 0.0,
+            coulomb_friction: 0.0,
+            coulomb_smoothing_velocity: 1e-3,
+            valve_deadband: 0.0,
+        }
+    }
+}
+
+impl PlantOptions {
+    /// Check every option (finite, non-negative, smoothing velocity positive, deadband below
+    /// the input saturation `u_max`, V).
+    pub fn validate(&self, u_max: f64) -> Result<(), ModelError> {
+        let m = f64::MAX;
+        check_range(
+            "plant_options.valve_time_constant",
+            self.valve_time_constant,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.internal_leakage",
+            self.internal_leakage,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.viscous_friction",
+            self.viscous_friction,
+            0.0,
+            m,
+        )?;
+        check_range(
+            "plant_options.coulomb_friction",
+            self.coulomb_friction,
+            0.0,
+            m,
+        )?;
+        check_positive(
+            "plant_options.coulomb_smoothing_velocity",
+            self.coulomb_smoothing_velocity,
+        )?;
+        check_range(
+            "plant_options.valve_deadband",
+            self.valve_deadband,
+            0.0,
+            u_max,
+        )?;
+        if self.valve_deadband >= u_max {
+            return Err(ModelError::invalid(
+                "plant_options.valve_deadband",
+                self.valve_deadband,
+                format!("below input_saturation = {u_max}"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn plant_options_default_off_and_validated() {
+        let o = PlantOptions::default();
+        assert_eq!(o.validate(10.0), Ok(()));
+        assert_eq!(
+            (
+                o.valve_time_constant,
+                o.internal_leakage,
+                o.viscous_friction
+            ),
+            (0.0, 0.0, 0.0)
+        );
+        assert_eq!((o.coulomb_friction, o.valve_deadband), (0.0, 0.0));
+        let partial: PlantOptions = toml::from_str("viscous_friction = 500.0").unwrap();
+        assert_eq!(
+            partial,
+            PlantOptions {
+                viscous_friction: 500.0,
+                ..o
+            }
+        );
+        assert!(toml::from_str::<PlantOptions>("friction = 1.0").is_err());
+        let cases: [(PlantOptions, &str); 6] = [
+            (
+                PlantOptions {
+                    valve_time_constant: -1e-3,
+                    ..o
+                },
+                "plant_options.valve_time_constant",
+            ),
+            (
+                PlantOptions {
+                    internal_leakage: f64::NAN,
+                    ..o
+                },
+                "plant_options.internal_leakage",
+            ),
+            (
+                PlantOptions {
+                    viscous_friction: -1.0,
+                    ..o
+                },
+                "plant_options.viscous_friction",
+            ),
+            (
+                PlantOptions {
+                    coulomb_friction: -1.0,
+                    ..o
+                },
+                "plant_options.coulomb_friction",
+            ),
+            (
+                PlantOptions {
+                    coulomb_smoothing_velocity: 0.0,
+                    ..o
+                },
+                "plant_options.coulomb_smoothing_velocity",
+            ),
+            (
+                PlantOptions {
+                    valve_deadband: 10.0,
+                    ..o
+                },
+                "plant_options.valve_deadband",
+            ),
+        ];
+        for (bad, field) in cases {
+            let text = bad.validate(10.0).expect_err(field).to_string();
+            assert!(text.contains(field), "{text}");
+        }
+    }
+}
