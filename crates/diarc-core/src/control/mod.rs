@@ -1,1 +1,26 @@
-//! placeholder module, filled by its issue
+//! The controller side of diarc: reference trajectories, the adaptation tools (11)-(12), and the
+//! parameter estimator (34)-(37).
+//!
+//! * [`trajectory`]: `qd(t)` with qd', qd'', qd''' (the pulse train through `w^3/(s+w)^3`, quintic,
+//!   sinusoid, cubic spline through samples).
+//! * [`projection`]: the discontinuous projection (11) onto the parameter box with a full `Gamma`.
+//! * [`rate_limit`]: the norm saturation (12) of the adaptation rate, in a scaled norm.
+//! * [`regression`]: the filtered regression (35)-(36) `y = Psi^T theta` without acceleration.
+//! * [`least_squares`]: the recursive least squares (37) with forgetting, covariance resetting,
+//!   freezing, scaling, rate limit and projection.
+//!
+//! Everything on the control step is allocation-free and cannot fail; it reports its health as
+//! data (projection active, rate limited, frozen, resets).
+
+pub mod least_squares;
+pub mod projection;
+pub mod rate_limit;
+pub mod regression;
+pub(crate) mod serde_matrix;
+pub mod trajectory;
+
+
+pub use projection::{ParamBox, ProjectedRate, project};
+pub use rate_limit::{SaturatedRate, saturate_rate};
+pub use regression::{FilterHold, FilteredRegressor, RegressionInputs, RegressionSettings, Regressor};
+pub use trajectory::{PulseTrain, Quintic, Reference, SampledTrajectory, Sinusoid, SplineBoundary, Trajectory};

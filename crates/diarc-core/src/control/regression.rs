@@ -1,0 +1,178 @@
+//! The filtered regression (35)-(36) of the design model (34) without acceleration:
+//! `y = Psi^T theta`, with `Hf = 1/(tau s + 1)`,
+//! `y = Omega1 + OmegaCm + OmegaGm - OmegaT + Hf[B q']`, `Psi^T = [-(Omega2 + OmegaCp + OmegaGp), Hf[1] I3]`.
+//!
+//! `Omega1 = Hf[Mc q'']` is formed from `q'` only (35): `tau Omega11' = -Omega11 - Mc q'/tau - Mc' q'`,
+//! `Omega1 = Omega11 + Mc q'/tau`; `Omega2 = Hf[ML q'']` likewise. Because every filter is the same
+//! linear `Hf`, the filters whose outputs are only ever summed share one state (linearity): one
+//! 3-vector state for `y` (input `-(Mc q'/tau + Mc' q') + Cc q' + Gc + B q' - J^T PL`), one for the
+//! first row of `Psi` (input `-(ML q'/tau + ML' q') + CL q' + GL`) and a scalar for `Hf[1]`.
+//! Identical to filtering each signal of (35) separately and adding.
+//!
+//! Discretisation (exact for the chosen hold of the sampled input `u`, with `e = exp(-dt/tau)`):
+//! * [`FilterHold::Linear`] (default; input linear between samples, first-order hold):
+//!   `x_k = e x_{k-1} + (tau (1 - e)/dt - e) u_{k-1} + (1 - tau (1 - e)/dt) u_k`;
+//! * [`FilterHold::Zero`] (input held from the previous sample, zero-order hold):
+//!   `x_k = e x_{k-1} + (1 - e) u_{k-1}`.
+//!
+//! The linear hold is the default because the `q'/tau` feed-through makes `Omega1` the difference
+//! of two large terms: a zero-order hold leaves an error of about `dt/(2 tau)` (5 % at 1 ms,
+//! 10 ms) of `d(M q')/dt` in the regression, the linear hold about `(dt/tau)^2/12`
+//! (measured in the tests below). Filter states start at zero at the first sample (signals zero
+//! before it, so `Hf[1] = 1 - e^{-t/tau}` and `y = Psi^T theta` holds from the first sample on
+//! up to the transient of `q'(0)`).
+
+use super::serde_matrix::matrix;
+use crate::error::{ModelError, check_finite, check_positive};
+use crate::{JointMatrix, JointVector};
+use nalgebra::Matrix4x3;
+use serde::{Deserialize, Serialize};
+
+/// The regressor `Psi` (4 x 3): `y = Psi^T theta`.
+pub type Regressor = Matrix4x3<f64>;
+
+/// How the sampled filter inputs are interpolated between samples (see the module docs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FilterHold {
+    /// Zero-order hold of the previous sample.
+    Zero,
+    /// Linear interpolation between the previous and the current sample (first-order hold).
+    #[default]
+    Linear,
+}
+
+/// Settings of the regression filter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RegressionSettings {
+    /// Filter time constant `tau` of `Hf = 1/(tau s + 1)` (s). Default 0.01 s.
+    pub time_constant: f64,
+    /// Interpolation of the inputs between samples. Default linear.
+    pub hold: FilterHold,
+    /// Known viscous friction `B` (N m s/rad), entering (34) as `B q'`. Default zero.
+    #[serde(with = "matrix")]
+    pub viscous_friction: JointMatrix,
+}
+
+impl Default for RegressionSettings {
+    fn default() -> Self {
+        Self { time_constant: 0.01, hold: FilterHold::Linear, viscous_friction: JointMatrix::zeros() }
+    }
+}
+
+impl RegressionSettings {
+    /// `tau > 0`, `B` finite; errors name `regression.<field>`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_positive("regression.time_constant", self.time_constant)?;
+        for (k, b) in self.viscous_friction.iter().enumerate() {
+            check_finite(&format!("regression.viscous_friction[{}][{}]", k % 3, k / 3), *b)?;
+        }
+        Ok(())
+    }
+}
+
+/// The measured and model signals of (34) at one sample, all along the current motion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RegressionInputs {
+    /// Mass matrix without payload `Mc(q)` (kg m^2).
+    pub mc: JointMatrix,
+    /// Payload part `ML(q)` of the mass matrix per kg of payload (m^2).
+    pub ml: JointMatrix,
+    /// `Mc' = dMc/dt` along the motion (kg m^2/s; equals `Cc + Cc^T`).
+    pub mc_dot: JointMatrix,
+    /// `ML'` along the motion (m^2/s).
+    pub ml_dot: JointMatrix,
+    /// `Cc(q, q') q'` (N m).
+    pub cc_qdot: JointVector,
+    /// `CL(q, q') q'` per kg of payload (N m/kg).
+    pub cl_qdot: JointVector,
+    /// Gravity without payload `Gc(q)` (N m).
+    pub gc: JointVector,
+    /// Payload gravity `GL(q)` per kg (N m/kg).
+    pub gl: JointVector,
+    /// Actuator torque `J^T PL` (N m).
+    pub joint_torque: JointVector,
+    /// Joint velocities `q'` (rad/s).
+    pub q_dot: JointVector,
+}
+
+/// State of the filtered regression (35)-(36). Small and `Clone`; `update` does not allocate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FilteredRegressor {
+    settings: RegressionSettings,
+    /// State of `Hf` for `y` without its `Mc q'/tau` feed-through (N m).
+    x_y: JointVector,
+    /// State of `Hf` for the first row of `-Psi` without its `ML q'/tau` feed-through (N m/kg).
+    x_psi: JointVector,
+    /// `Hf[1]`.
+    x_one: f64,
+    /// Filter inputs at the previous sample (`None` before the first sample).
+    previous: Option<(JointVector, JointVector)>,
+}
+
+impl FilteredRegressor {
+    /// A regressor with zero filter states; fails on invalid settings.
+    pub fn new(settings: RegressionSettings) -> Result<Self, ModelError> {
+        settings.validate()?;
+        Ok(Self { settings, x_y: JointVector::zeros(), x_psi: JointVector::zeros(), x_one: 0.0, previous: None })
+    }
+
+    /// The settings in use.
+    pub fn settings(&self) -> &RegressionSettings {
+        &self.settings
+    }
+
+    /// Forget the filter history (the next sample starts the filters from zero).
+    pub fn reset(&mut self) {
+        *self = Self { settings: self.settings, x_y: JointVector::zeros(), x_psi: JointVector::zeros(), x_one: 0.0, previous: None };
+    }
+
+    /// Take the sample `inputs` at `dt` (s) after the previous one and return `(y, Psi)` at this
+    /// sample (`y` in N m). The first call ignores `dt`; a non-positive or non-finite `dt` does
+    /// not advance the filters.
+    pub fn update(&mut self, inputs: &RegressionInputs, dt: f64) -> (JointVector, Regressor) {
+        let tau = self.settings.time_constant;
+        let qd = &inputs.q_dot;
+        let feed_y = inputs.mc * qd / tau;
+        let feed_psi = inputs.ml * qd / tau;
+        let u_y = -(feed_y + inputs.mc_dot * qd) + inputs.cc_qdot + inputs.gc + self.settings.viscous_friction * qd
+            - inputs.joint_torque;
+        let u_psi = -(feed_psi + inputs.ml_dot * qd) + inputs.cl_qdot + inputs.gl;
+        if let Some((prev_y, prev_psi)) = self.previous
+            && dt > 0.0
+            && dt.is_finite()
+        {
+            let e = (-dt / tau).exp();
+            let (b0, b1) = match self.settings.hold {
+                FilterHold::Zero => (1.0 - e, 0.0),
+                FilterHold::Linear => {
+                    // tau (1 - e)/dt, with 1 - e from exp_m1 to keep digits when dt << tau.
+                    let g = -tau * (-dt / tau).exp_m1() / dt;
+                    (g - e, 1.0 - g)
+                }
+            };
+            self.x_y = self.x_y * e + prev_y * b0 + u_y * b1;
+            self.x_psi = self.x_psi * e + prev_psi * b0 + u_psi * b1;
+            self.x_one = self.x_one * e + (b0 + b1);
+        }
+        self.previous = Some((u_y, u_psi));
+        let y = self.x_y + feed_y;
+        let row0 = -(self.x_psi + feed_psi);
+        let mut psi = Regressor::zeros();
+        psi.row_mut(0).copy_from(&row0.transpose());
+        for i in 0..3 {
+            psi[(i + 1, i)] = self.x_one;
+        }
+        (y, psi)
+    }
+
+    /// Current `Hf[1]` (0 at the first sample, tends to 1).
+    pub fn hf_one(&self) -> f64 {
+        self.x_one
+    }
+}
+
+#[cfg(test)]
+#[path = "regression_tests.rs"]
+mod tests;

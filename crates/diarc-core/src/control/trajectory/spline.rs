@@ -1,0 +1,284 @@
+//! Cubic spline through user-supplied samples `(t_k, q_k)`, built once at setup.
+//!
+//! On `[t_k, t_{k+1}]`, with `h = t_{k+1} - t_k`, `a = (t_{k+1} - t)/h`, `b = 1 - a` and the knot
+//! second derivatives `M_k` (one tridiagonal solve per joint at setup):
+//! `S = a q_k + b q_{k+1} + ((a^3 - a) M_k + (b^3 - b) M_{k+1}) h^2/6`, `S'' = a M_k + b M_{k+1}`,
+//! `S''' = (M_{k+1} - M_k)/h`. So qd, qd', qd'' are continuous (C2) and **qd''' is piecewise
+//! constant**, jumping at the knots: acceptable for the DIARC law, which uses qd''' only inside
+//! `dPLd/dt` (27); choose knots densely enough that the jumps are small.
+//!
+//! End conditions ([`SplineBoundary`]): `Rest` (default) clamps the end velocities to zero, so the
+//! reference starts and ends at rest and holds the end samples outside the range (qd'' jumps to
+//! zero there); `Natural` sets `M = 0` at both ends and extrapolates linearly with the end
+//! velocity outside the range (C2 everywhere, but the reference keeps moving).
+//!
+//! Evaluation is a binary search and a few multiply-adds: no allocation.
+
+use super::Reference;
+use crate::JointVector;
+use crate::error::{ModelError, check_finite};
+use serde::{Deserialize, Serialize};
+
+/// End condition of the spline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SplineBoundary {
+    /// Zero velocity at both ends (clamped spline); hold the end samples outside the range.
+    #[default]
+    Rest,
+    /// Zero second derivative at both ends; extrapolate linearly outside the range.
+    Natural,
+}
+
+/// Serialised form: the samples and the end condition (coefficients are rebuilt on load).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SampledSpec {
+    times: Vec<f64>,
+    positions: Vec<[f64; 3]>,
+    #[serde(default)]
+    boundary: SplineBoundary,
+}
+
+/// A cubic-spline reference through sorted samples (owns its samples; evaluation never allocates).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "SampledSpec", into = "SampledSpec")]
+pub struct SampledTrajectory {
+    times: Vec<f64>,
+    positions: Vec<JointVector>,
+    /// Knot second derivatives `M_k` (rad/s^2).
+    second: Vec<JointVector>,
+    boundary: SplineBoundary,
+}
+
+impl TryFrom<SampledSpec> for SampledTrajectory {
+    type Error = ModelError;
+    fn try_from(s: SampledSpec) -> Result<Self, ModelError> {
+        Self::new(s.times, s.positions.into_iter().map(JointVector::from).collect(), s.boundary)
+    }
+}
+
+impl From<SampledTrajectory> for SampledSpec {
+    fn from(s: SampledTrajectory) -> Self {
+        Self { times: s.times, positions: s.positions.iter().map(|p| [p.x, p.y, p.z]).collect(), boundary: s.boundary }
+    }
+}
+
+impl SampledTrajectory {
+    /// Build from at least two samples with strictly increasing finite times (s) and finite
+    /// positions (rad).
+    pub fn new(times: Vec<f64>, positions: Vec<JointVector>, boundary: SplineBoundary) -> Result<Self, ModelError> {
+        let field = "trajectory.sampled";
+        if times.len() != positions.len() {
+            return Err(ModelError::invalid(
+                format!("{field}.positions"),
+                format!("{} samples", positions.len()),
+                format!("one per time ({})", times.len()),
+            ));
+        }
+        if times.len() < 2 {
+            return Err(ModelError::invalid(format!("{field}.times"), format!("{} samples", times.len()), "at least 2"));
+        }
+        for (k, t) in times.iter().enumerate() {
+            check_finite(&format!("{field}.times[{k}]"), *t)?;
+            if k > 0 && *t <= times[k - 1] {
+                return Err(ModelError::invalid(
+                    format!("{field}.times[{k}]"),
+                    t,
+                    format!("strictly greater than times[{}] = {}", k - 1, times[k - 1]),
+                ));
+            }
+        }
+        for (k, p) in positions.iter().enumerate() {
+            for (i, x) in p.iter().enumerate() {
+                check_finite(&format!("{field}.positions[{k}][{i}]"), *x)?;
+            }
+        }
+        let second = solve_second_derivatives(&times, &positions, boundary);
+        Ok(Self { times, positions, second, boundary })
+    }
+
+    /// Sample times (s).
+    pub fn times(&self) -> &[f64] {
+        &self.times
+    }
+
+    /// Sample positions (rad).
+    pub fn positions(&self) -> &[JointVector] {
+        &self.positions
+    }
+
+    /// End condition.
+    pub fn boundary(&self) -> SplineBoundary {
+        self.boundary
+    }
+
+    /// Velocity of the spline at knot `k` (rad/s), from interval `k` (or `k - 1` at the end).
+    fn knot_velocity(&self, k: usize) -> JointVector {
+        let (t, q, m) = (&self.times, &self.positions, &self.second);
+        if k + 1 < t.len() {
+            let h = t[k + 1] - t[k];
+            (q[k + 1] - q[k]) / h - (m[k] * 2.0 + m[k + 1]) * (h / 6.0)
+        } else {
+            let h = t[k] - t[k - 1];
+            (q[k] - q[k - 1]) / h + (m[k - 1] + m[k] * 2.0) * (h / 6.0)
+        }
+    }
+
+    /// The reference at `t` (s).
+    pub fn reference(&self, t: f64) -> Reference {
+        let (ts, q, m) = (&self.times, &self.positions, &self.second);
+        let n = ts.len();
+        let outside = if t < ts[0] {
+            Some(0)
+        } else if t > ts[n - 1] {
+            Some(n - 1)
+        } else {
+            None
+        };
+        if let Some(k) = outside {
+            let v = match self.boundary {
+                SplineBoundary::Rest => JointVector::zeros(), // zero by construction: hold exactly
+                SplineBoundary::Natural => self.knot_velocity(k),
+            };
+            let mut r = Reference::at_rest(q[k] + v * (t - ts[k]));
+            r.qd_dot = v;
+            return r;
+        }
+        let k = ts.partition_point(|&x| x <= t).clamp(1, n - 1) - 1;
+        let h = ts[k + 1] - ts[k];
+        let a = (ts[k + 1] - t) / h;
+        let b = 1.0 - a;
+        let h6 = h * h / 6.0;
+        Reference {
+            qd: q[k] * a + q[k + 1] * b + (m[k] * (a * a * a - a) + m[k + 1] * (b * b * b - b)) * h6,
+            qd_dot: (q[k + 1] - q[k]) / h - m[k] * ((3.0 * a * a - 1.0) * h / 6.0)
+                + m[k + 1] * ((3.0 * b * b - 1.0) * h / 6.0),
+            qd_ddot: m[k] * a + m[k + 1] * b,
+            qd_dddot: (m[k + 1] - m[k]) / h,
+        }
+    }
+}
+
+/// Knot second derivatives `M` of the cubic spline: the tridiagonal system
+/// `h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1} = 6 (slope_k - slope_{k-1})` with the
+/// end rows of `boundary`, solved by the Thomas algorithm (the matrix is diagonally dominant).
+fn solve_second_derivatives(t: &[f64], q: &[JointVector], boundary: SplineBoundary) -> Vec<JointVector> {
+    let n = t.len();
+    let h = |k: usize| t[k + 1] - t[k];
+    let slope = |k: usize| (q[k + 1] - q[k]) / h(k);
+    let (mut sub, mut diag, mut sup) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+    let mut rhs = vec![JointVector::zeros(); n];
+    for k in 1..n - 1 {
+        (sub[k], diag[k], sup[k]) = (h(k - 1), 2.0 * (h(k - 1) + h(k)), h(k));
+        rhs[k] = (slope(k) - slope(k - 1)) * 6.0;
+    }
+    match boundary {
+        SplineBoundary::Natural => {
+            (diag[0], diag[n - 1]) = (1.0, 1.0);
+        }
+        SplineBoundary::Rest => {
+            (diag[0], sup[0], rhs[0]) = (2.0 * h(0), h(0), slope(0) * 6.0);
+            (sub[n - 1], diag[n - 1], rhs[n - 1]) = (h(n - 2), 2.0 * h(n - 2), -slope(n - 2) * 6.0);
+        }
+    }
+    for k in 1..n {
+        let w = sub[k] / diag[k - 1];
+        diag[k] -= w * sup[k - 1];
+        let prev = rhs[k - 1];
+        rhs[k] -= prev * w;
+    }
+    rhs[n - 1] /= diag[n - 1];
+    for k in (0..n - 1).rev() {
+        let next = rhs[k + 1];
+        rhs[k] = (rhs[k] - next * sup[k]) / diag[k];
+    }
+    rhs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::Trajectory;
+    use super::super::test_support::*;
+    use super::*;
+
+    fn samples(boundary: SplineBoundary) -> SampledTrajectory {
+        let times: Vec<f64> = (0..12).map(|k| 0.3 * k as f64 + 0.05 * (k as f64).sin()).collect();
+        let positions = times.iter().map(|&t| JointVector::new(t.sin(), 0.35 + 0.2 * (2.0 * t).cos(), -1.4 + 0.1 * t)).collect();
+        SampledTrajectory::new(times, positions, boundary).unwrap()
+    }
+
+    #[test]
+    fn interpolates_the_samples_and_is_c2_at_the_knots() {
+        for boundary in [SplineBoundary::Rest, SplineBoundary::Natural] {
+            let s = samples(boundary);
+            let traj = Trajectory::Sampled(s.clone());
+            for (t, q) in s.times().iter().zip(s.positions()) {
+                assert!((s.reference(*t).qd - q).amax() < 1e-14);
+            }
+            for t in &s.times()[1..s.times().len() - 1] {
+                assert_c2_at(&traj, *t, 1e-7);
+            }
+        }
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences_inside_intervals() {
+        for boundary in [SplineBoundary::Rest, SplineBoundary::Natural] {
+            let s = samples(boundary);
+            let traj = Trajectory::Sampled(s.clone());
+            for w in s.times().windows(2) {
+                for f in [0.25, 0.5, 0.75] {
+                    assert_derivatives_match_finite_differences(&traj, w[0] + f * (w[1] - w[0]), 1e-6, 1e-6);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn end_conditions_hold() {
+        let rest = samples(SplineBoundary::Rest);
+        let (t0, tn) = (rest.times()[0], *rest.times().last().unwrap());
+        assert!(rest.reference(t0).qd_dot.amax() < 1e-13 && rest.reference(tn).qd_dot.amax() < 1e-13);
+        assert_eq!(rest.reference(tn + 5.0), Reference::at_rest(*rest.positions().last().unwrap()));
+        assert_eq!(rest.reference(t0 - 1.0), Reference::at_rest(rest.positions()[0]));
+        let natural = Trajectory::Sampled(samples(SplineBoundary::Natural));
+        assert!(natural.reference(t0).qd_ddot.amax() < 1e-13 && natural.reference(tn).qd_ddot.amax() < 1e-13);
+        assert_c2_at(&natural, t0, 1e-7);
+        assert_c2_at(&natural, tn, 1e-7);
+    }
+
+    #[test]
+    fn reproduces_a_cubic_exactly_with_matching_end_conditions() {
+        // A natural spline through samples of a straight line is the line.
+        let times: Vec<f64> = vec![0.0, 0.4, 1.1, 1.5, 2.0];
+        let line = |t: f64| JointVector::new(1.0 + 2.0 * t, -t, 0.5 * t);
+        let s = SampledTrajectory::new(times.clone(), times.iter().map(|&t| line(t)).collect(), SplineBoundary::Natural).unwrap();
+        for t in [0.1, 0.77, 1.9] {
+            assert!((s.reference(t).qd - line(t)).amax() < 1e-14);
+            assert!((s.reference(t).qd_dot - JointVector::new(2.0, -1.0, 0.5)).amax() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn bad_samples_are_rejected_with_the_field() {
+        let q = vec![JointVector::zeros(); 3];
+        let e = SampledTrajectory::new(vec![0.0, 1.0, 1.0], q.clone(), SplineBoundary::Rest).unwrap_err();
+        assert!(e.to_string().contains("trajectory.sampled.times[2]"), "{e}");
+        let e = SampledTrajectory::new(vec![0.0, f64::INFINITY, 2.0], q.clone(), SplineBoundary::Rest).unwrap_err();
+        assert!(matches!(e, ModelError::NotFinite { .. }), "{e}");
+        assert!(SampledTrajectory::new(vec![0.0, 1.0], q.clone(), SplineBoundary::Rest).is_err());
+        assert!(SampledTrajectory::new(vec![0.0], vec![JointVector::zeros()], SplineBoundary::Rest).is_err());
+    }
+
+    #[test]
+    fn round_trips_through_toml_and_validates_on_load() {
+        let traj = Trajectory::Sampled(samples(SplineBoundary::Natural));
+        let text = toml::to_string(&traj).unwrap();
+        let back: Trajectory = toml::from_str(&text).unwrap();
+        assert_eq!(back, traj);
+        let unsorted = "kind = \"sampled\"\ntimes = [0.0, 2.0, 1.0]\npositions = [[0.0,0.0,0.0],[1.0,0.0,0.0],[2.0,0.0,0.0]]\n";
+        let e = toml::from_str::<Trajectory>(unsorted).unwrap_err();
+        assert!(e.to_string().contains("times[2]"), "{e}");
+    }
+}
