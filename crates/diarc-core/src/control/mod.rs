@@ -19,8 +19,12 @@ pub mod regression;
 pub(crate) mod serde_matrix;
 pub mod trajectory;
 
-
+pub use least_squares::{EstimatorDiagnostics, LeastSquares, LeastSquaresSettings};
 pub use projection::{ParamBox, ProjectedRate, project};
 pub use rate_limit::{SaturatedRate, saturate_rate};
-pub use regression::{FilterHold, FilteredRegressor, RegressionInputs, RegressionSettings, Regressor};
-pub use trajectory::{PulseTrain, Quintic, Reference, SampledTrajectory, Sinusoid, SplineBoundary, Trajectory};
+pub use regression::{
+    FilterHold, FilteredRegressor, RegressionInputs, RegressionSettings, Regressor,
+};
+pub use trajectory::{
+    PulseTrain, Quintic, Reference, SampledTrajectory, Sinusoid, SplineBoundary, Trajectory,
+};

@@ -66,7 +66,10 @@ impl ParamBox {
 
     /// The box scaled componentwise by `1/scale` (the bounds of `D^-1 theta`, `scale > 0`).
     pub fn scaled_down(&self, scale: &ParamVector) -> Self {
-        Self { min: self.min.component_div(scale), max: self.max.component_div(scale) }
+        Self {
+            min: self.min.component_div(scale),
+            max: self.max.component_div(scale),
+        }
     }
 }
 
@@ -96,12 +99,22 @@ fn outward(bounds: &ParamBox, theta: &ParamVector, i: usize) -> f64 {
 /// Exact-arithmetic rounding is cleaned up on the faces at a bound: an active face gets an exactly
 /// tangential rate, and an outward component left by rounding (at most 1e-12 relative) is removed,
 /// so `n^T Proj(xi) <= 0` holds exactly on every face at a bound.
-pub fn project(bounds: &ParamBox, theta_hat: &ParamVector, xi: &ParamVector, gamma: &ParamMatrix) -> ProjectedRate {
+pub fn project(
+    bounds: &ParamBox,
+    theta_hat: &ParamVector,
+    xi: &ParamVector,
+    gamma: &ParamMatrix,
+) -> ProjectedRate {
     let sign = ParamVector::from_fn(|i, _| outward(bounds, theta_hat, i));
     // Faces at a bound; none of them pointed outward -> the rate is admissible as it is.
-    let at_bound: u8 = (0..N_PARAMS).filter(|&i| sign[i] != 0.0).fold(0, |m, i| m | (1 << i));
+    let at_bound: u8 = (0..N_PARAMS)
+        .filter(|&i| sign[i] != 0.0)
+        .fold(0, |m, i| m | (1 << i));
     if (0..N_PARAMS).all(|i| sign[i] * xi[i] <= 0.0) {
-        return ProjectedRate { rate: *xi, active: false };
+        return ProjectedRate {
+            rate: *xi,
+            active: false,
+        };
     }
     let tol = 1e-12 * xi.amax();
     let mut best: Option<(u8, ParamVector)> = None;
@@ -113,7 +126,8 @@ pub fn project(bounds: &ParamBox, theta_hat: &ParamVector, xi: &ParamVector, gam
             }
             let (rate, multipliers) = solve_active_set(set, &sign, xi, gamma);
             let in_set = |i: usize| set & (1 << i) != 0;
-            let dual_ok = (0..N_PARAMS).all(|i| !in_set(i) || multipliers[i] >= -1e-12 * multipliers.amax());
+            let dual_ok =
+                (0..N_PARAMS).all(|i| !in_set(i) || multipliers[i] >= -1e-12 * multipliers.amax());
             let primal_ok = (0..N_PARAMS).all(|i| in_set(i) || sign[i] * rate[i] <= tol);
             if dual_ok && primal_ok {
                 best = Some((set, rate));
@@ -138,7 +152,12 @@ pub fn project(bounds: &ParamBox, theta_hat: &ParamVector, xi: &ParamVector, gam
 /// `xi - Gamma N lambda` with `(N^T Gamma N) lambda = N^T xi`, and `lambda` (zero off the set).
 /// The reduced system is embedded in a 4x4 SPD matrix (identity rows off the set), so it is
 /// solved by a stack Cholesky factorisation.
-fn solve_active_set(set: u8, sign: &ParamVector, xi: &ParamVector, gamma: &ParamMatrix) -> (ParamVector, ParamVector) {
+fn solve_active_set(
+    set: u8,
+    sign: &ParamVector,
+    xi: &ParamVector,
+    gamma: &ParamMatrix,
+) -> (ParamVector, ParamVector) {
     let on = |i: usize| set & (1 << i) != 0;
     let k = ParamMatrix::from_fn(|i, j| match (on(i), on(j)) {
         (true, true) => sign[i] * sign[j] * gamma[(i, j)],
@@ -148,7 +167,12 @@ fn solve_active_set(set: u8, sign: &ParamVector, xi: &ParamVector, gamma: &Param
     let b = ParamVector::from_fn(|i, _| if on(i) { sign[i] * xi[i] } else { 0.0 });
     let lambda = match k.cholesky() {
         Some(ch) => ch.solve(&b),
-        None => return (ParamVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }), ParamVector::zeros()),
+        None => {
+            return (
+                ParamVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }),
+                ParamVector::zeros(),
+            );
+        }
     };
     (xi - gamma * lambda.component_mul(sign), lambda)
 }

@@ -2,12 +2,20 @@ use super::*;
 use proptest::prelude::*;
 
 fn unit_box() -> ParamBox {
-    ParamBox::new(ParamVector::new(0.0, -2.0, -2.0, -2.0), ParamVector::new(2.5, 2.0, 2.0, 2.0)).unwrap()
+    ParamBox::new(
+        ParamVector::new(0.0, -2.0, -2.0, -2.0),
+        ParamVector::new(2.5, 2.0, 2.0, 2.0),
+    )
+    .unwrap()
 }
 
 /// A random SPD matrix `L L^T + d I` with condition numbers up to about 1e4.
 fn spd() -> impl Strategy<Value = ParamMatrix> {
-    (prop::array::uniform16(-1.0..1.0f64), 1e-4..1.0f64, 0.01..100.0f64)
+    (
+        prop::array::uniform16(-1.0..1.0f64),
+        1e-4..1.0f64,
+        0.01..100.0f64,
+    )
         .prop_map(|(l, d, s)| {
             let l = ParamMatrix::from_column_slice(&l);
             (l * l.transpose() + ParamMatrix::identity() * d) * s
@@ -20,14 +28,18 @@ fn vec4(r: f64) -> impl Strategy<Value = ParamVector> {
 
 /// An estimate with each component at the lower bound, at the upper bound or inside.
 fn estimate_on_faces() -> impl Strategy<Value = ParamVector> {
-    (prop::array::uniform4(0u8..3), prop::array::uniform4(0.01..0.99f64)).prop_map(|(which, f)| {
-        let b = unit_box();
-        ParamVector::from_fn(|i, _| match which[i] {
-            0 => b.min[i],
-            1 => b.max[i],
-            _ => b.min[i] + f[i] * (b.max[i] - b.min[i]),
+    (
+        prop::array::uniform4(0u8..3),
+        prop::array::uniform4(0.01..0.99f64),
+    )
+        .prop_map(|(which, f)| {
+            let b = unit_box();
+            ParamVector::from_fn(|i, _| match which[i] {
+                0 => b.min[i],
+                1 => b.max[i],
+                _ => b.min[i] + f[i] * (b.max[i] - b.min[i]),
+            })
         })
-    })
 }
 
 fn inward_on_faces(b: &ParamBox, theta: &ParamVector, rate: &ParamVector) -> bool {
@@ -131,7 +143,10 @@ fn full_gamma_can_make_a_second_face_active_at_a_corner() {
     g[(1, 0)] = 0.8;
     let xi = ParamVector::new(-1.0, 0.0, 0.3, 0.0);
     let single = xi - g.column(0) * (xi[0] / g[(0, 0)]);
-    assert!(single[1] > 0.0, "the one-face projection would leave through face 1");
+    assert!(
+        single[1] > 0.0,
+        "the one-face projection would leave through face 1"
+    );
     let p = project(&b, &theta, &xi, &g);
     assert_eq!(p.rate.fixed_rows::<2>(0), nalgebra::Vector2::zeros());
     assert!(p.active);
@@ -152,9 +167,20 @@ fn a_rate_pointing_inward_releases_the_estimate_from_its_face() {
 fn bad_boxes_are_rejected_with_the_field() {
     let e = ParamBox::new(ParamVector::zeros(), ParamVector::new(1.0, 1.0, 0.0, 1.0)).unwrap_err();
     assert!(e.to_string().contains("bounds.max[2]"), "{e}");
-    let e = ParamBox::new(ParamVector::new(f64::NAN, 0.0, 0.0, 0.0), ParamVector::repeat(1.0)).unwrap_err();
+    let e = ParamBox::new(
+        ParamVector::new(f64::NAN, 0.0, 0.0, 0.0),
+        ParamVector::repeat(1.0),
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("bounds.min[0]"), "{e}");
     let b = unit_box();
-    assert!(b.contains(&b.min) && b.contains(&b.max) && !b.contains(&ParamVector::new(3.0, 0.0, 0.0, 0.0)));
-    assert_eq!(b.clamp(&ParamVector::new(3.0, -5.0, 0.5, 9.0)), ParamVector::new(2.5, -2.0, 0.5, 2.0));
+    assert!(
+        b.contains(&b.min)
+            && b.contains(&b.max)
+            && !b.contains(&ParamVector::new(3.0, 0.0, 0.0, 0.0))
+    );
+    assert_eq!(
+        b.clamp(&ParamVector::new(3.0, -5.0, 0.5, 9.0)),
+        ParamVector::new(2.5, -2.0, 0.5, 2.0)
+    );
 }

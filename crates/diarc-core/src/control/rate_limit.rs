@@ -20,11 +20,20 @@ pub struct SaturatedRate {
 pub fn saturate_rate(xi: &ParamVector, scale: &ParamVector, theta_m: f64) -> SaturatedRate {
     let norm = xi.component_div(scale).norm();
     if norm <= theta_m {
-        SaturatedRate { rate: *xi, limited: false }
+        SaturatedRate {
+            rate: *xi,
+            limited: false,
+        }
     } else if norm.is_finite() {
-        SaturatedRate { rate: xi * (theta_m / norm), limited: true }
+        SaturatedRate {
+            rate: xi * (theta_m / norm),
+            limited: true,
+        }
     } else {
-        SaturatedRate { rate: ParamVector::zeros(), limited: true }
+        SaturatedRate {
+            rate: ParamVector::zeros(),
+            limited: true,
+        }
     }
 }
 

@@ -57,7 +57,11 @@ pub struct RegressionSettings {
 
 impl Default for RegressionSettings {
     fn default() -> Self {
-        Self { time_constant: 0.01, hold: FilterHold::Linear, viscous_friction: JointMatrix::zeros() }
+        Self {
+            time_constant: 0.01,
+            hold: FilterHold::Linear,
+            viscous_friction: JointMatrix::zeros(),
+        }
     }
 }
 
@@ -66,7 +70,10 @@ impl RegressionSettings {
     pub fn validate(&self) -> Result<(), ModelError> {
         check_positive("regression.time_constant", self.time_constant)?;
         for (k, b) in self.viscous_friction.iter().enumerate() {
-            check_finite(&format!("regression.viscous_friction[{}][{}]", k % 3, k / 3), *b)?;
+            check_finite(
+                &format!("regression.viscous_friction[{}][{}]", k % 3, k / 3),
+                *b,
+            )?;
         }
         Ok(())
     }
@@ -115,7 +122,13 @@ impl FilteredRegressor {
     /// A regressor with zero filter states; fails on invalid settings.
     pub fn new(settings: RegressionSettings) -> Result<Self, ModelError> {
         settings.validate()?;
-        Ok(Self { settings, x_y: JointVector::zeros(), x_psi: JointVector::zeros(), x_one: 0.0, previous: None })
+        Ok(Self {
+            settings,
+            x_y: JointVector::zeros(),
+            x_psi: JointVector::zeros(),
+            x_one: 0.0,
+            previous: None,
+        })
     }
 
     /// The settings in use.
@@ -125,7 +138,13 @@ impl FilteredRegressor {
 
     /// Forget the filter history (the next sample starts the filters from zero).
     pub fn reset(&mut self) {
-        *self = Self { settings: self.settings, x_y: JointVector::zeros(), x_psi: JointVector::zeros(), x_one: 0.0, previous: None };
+        *self = Self {
+            settings: self.settings,
+            x_y: JointVector::zeros(),
+            x_psi: JointVector::zeros(),
+            x_one: 0.0,
+            previous: None,
+        };
     }
 
     /// Take the sample `inputs` at `dt` (s) after the previous one and return `(y, Psi)` at this
@@ -136,7 +155,10 @@ impl FilteredRegressor {
         let qd = &inputs.q_dot;
         let feed_y = inputs.mc * qd / tau;
         let feed_psi = inputs.ml * qd / tau;
-        let u_y = -(feed_y + inputs.mc_dot * qd) + inputs.cc_qdot + inputs.gc + self.settings.viscous_friction * qd
+        let u_y = -(feed_y + inputs.mc_dot * qd)
+            + inputs.cc_qdot
+            + inputs.gc
+            + self.settings.viscous_friction * qd
             - inputs.joint_torque;
         let u_psi = -(feed_psi + inputs.ml_dot * qd) + inputs.cl_qdot + inputs.gl;
         if let Some((prev_y, prev_psi)) = self.previous

@@ -4,8 +4,28 @@ use crate::ParamVector;
 /// A smooth symmetric positive definite matrix function of time and its derivative.
 fn smooth_spd(t: f64, a: f64) -> (JointMatrix, JointMatrix) {
     let (s, c) = ((a * t).sin(), (a * t).cos());
-    let m = JointMatrix::new(2.0 + 0.5 * s, 0.3 * c, 0.1, 0.3 * c, 1.5 + 0.2 * c, 0.2 * s, 0.1, 0.2 * s, 0.8 + 0.1 * s);
-    let md = JointMatrix::new(0.5 * a * c, -0.3 * a * s, 0.0, -0.3 * a * s, -0.2 * a * s, 0.2 * a * c, 0.0, 0.2 * a * c, 0.1 * a * c);
+    let m = JointMatrix::new(
+        2.0 + 0.5 * s,
+        0.3 * c,
+        0.1,
+        0.3 * c,
+        1.5 + 0.2 * c,
+        0.2 * s,
+        0.1,
+        0.2 * s,
+        0.8 + 0.1 * s,
+    );
+    let md = JointMatrix::new(
+        0.5 * a * c,
+        -0.3 * a * s,
+        0.0,
+        -0.3 * a * s,
+        -0.2 * a * s,
+        0.2 * a * c,
+        0.0,
+        0.2 * a * c,
+        0.1 * a * c,
+    );
     (m, md)
 }
 
@@ -14,8 +34,12 @@ fn motion(t: f64, q0_dot: f64) -> (JointVector, JointVector) {
     let w = JointVector::new(2.0, 3.0, 5.0);
     let amp = JointVector::new(0.3, 0.2, 0.1);
     // q = amp (1 - cos w t) + q0_dot t
-    let qd = amp.component_mul(&w).component_mul(&(w * t).map(f64::sin)) + JointVector::repeat(q0_dot);
-    let qdd = amp.component_mul(&w).component_mul(&w).component_mul(&(w * t).map(f64::cos));
+    let qd =
+        amp.component_mul(&w).component_mul(&(w * t).map(f64::sin)) + JointVector::repeat(q0_dot);
+    let qdd = amp
+        .component_mul(&w)
+        .component_mul(&w)
+        .component_mul(&(w * t).map(f64::cos));
     (qd, qdd)
 }
 
@@ -37,7 +61,10 @@ fn zero_inputs() -> RegressionInputs {
 /// Largest error of `Omega1 = Hf[Mc q'']` (formed from q' only) against a fine-step filter of
 /// `Mc q''` itself, over 0..0.5 s, sampled at `dt`; and the size of `Omega1`.
 fn omega1_error(hold: FilterHold, dt: f64) -> (f64, f64) {
-    let settings = RegressionSettings { hold, ..RegressionSettings::default() };
+    let settings = RegressionSettings {
+        hold,
+        ..RegressionSettings::default()
+    };
     let tau = settings.time_constant;
     let mut reg = FilteredRegressor::new(settings).unwrap();
     let fine = 1e-6;
@@ -51,7 +78,12 @@ fn omega1_error(hold: FilterHold, dt: f64) -> (f64, f64) {
     for k in 0..(0.5 / dt).round() as usize {
         let t = k as f64 * dt;
         let (mc, mc_dot) = smooth_spd(t, 4.0);
-        let inputs = RegressionInputs { mc, mc_dot, q_dot: motion(t, 0.0).0, ..zero_inputs() };
+        let inputs = RegressionInputs {
+            mc,
+            mc_dot,
+            q_dot: motion(t, 0.0).0,
+            ..zero_inputs()
+        };
         // y = Omega1 when every other signal is zero.
         let (y, _) = reg.update(&inputs, dt);
         worst = worst.max((y - reference).amax());
@@ -71,11 +103,23 @@ fn omega1_from_velocity_matches_filtering_the_acceleration_term_directly() {
     let (linear, size) = omega1_error(FilterHold::Linear, 1e-3);
     let (zero, _) = omega1_error(FilterHold::Zero, 1e-3);
     let (linear_fine, _) = omega1_error(FilterHold::Linear, 1e-4);
+    eprintln!(
+        "Omega1 error (max {size:.3}): linear 1 ms {linear:.2e}, zero 1 ms {zero:.2e}, linear 0.1 ms {linear_fine:.2e}"
+    );
     assert!(size > 1.0, "Omega1 is of order {size}");
-    assert!(linear < 1e-3 * size, "linear hold at 1 ms: {linear:e} of {size}");
-    assert!(linear_fine < 2e-5 * size, "linear hold at 0.1 ms: {linear_fine:e} of {size}");
+    assert!(
+        linear < 1e-3 * size,
+        "linear hold at 1 ms: {linear:e} of {size}"
+    );
+    assert!(
+        linear_fine < 2e-5 * size,
+        "linear hold at 0.1 ms: {linear_fine:e} of {size}"
+    );
     // The zero-order hold is first order, about dt/(2 tau) d(Mc q')/dt.
-    assert!(zero > 10.0 * linear, "zero hold {zero:e} vs linear {linear:e}");
+    assert!(
+        zero > 10.0 * linear,
+        "zero hold {zero:e} vs linear {linear:e}"
+    );
 }
 
 /// Data from the design model (34) with known theta and B: smooth matrices and vectors of time,
@@ -91,15 +135,31 @@ fn model_inputs(t: f64, theta: &ParamVector, b: &JointMatrix) -> RegressionInput
     let gl = JointVector::new(0.0, 15.0 * (1.0 + 0.3 * t.cos()), 7.0);
     let theta1 = theta[0];
     let theta2 = JointVector::new(theta[1], theta[2], theta[3]);
-    let joint_torque = (mc + ml * theta1) * q_ddot + cc_qdot + cl_qdot * theta1 + b * q_dot + gc + gl * theta1 - theta2;
-    RegressionInputs { mc, ml, mc_dot, ml_dot, cc_qdot, cl_qdot, gc, gl, joint_torque, q_dot }
+    let joint_torque =
+        (mc + ml * theta1) * q_ddot + cc_qdot + cl_qdot * theta1 + b * q_dot + gc + gl * theta1
+            - theta2;
+    RegressionInputs {
+        mc,
+        ml,
+        mc_dot,
+        ml_dot,
+        cc_qdot,
+        cl_qdot,
+        gc,
+        gl,
+        joint_torque,
+        q_dot,
+    }
 }
 
 #[test]
 fn regression_residual_vanishes_after_the_filter_transient_for_design_model_data() {
     let theta = ParamVector::new(20.0, 30.0, -10.0, 5.0);
     let b = JointMatrix::from_diagonal(&JointVector::new(5.0, 8.0, 3.0));
-    let settings = RegressionSettings { viscous_friction: b, ..RegressionSettings::default() };
+    let settings = RegressionSettings {
+        viscous_friction: b,
+        ..RegressionSettings::default()
+    };
     let mut reg = FilteredRegressor::new(settings).unwrap();
     let dt = 1e-3;
     let (mut early, mut late, mut scale) = (0.0f64, 0.0f64, 0.0f64);
@@ -115,9 +175,15 @@ fn regression_residual_vanishes_after_the_filter_transient_for_design_model_data
             late = late.max(residual);
         }
     }
+    eprintln!(
+        "regression residual: first samples {early:.3e}, after 0.2 s {late:.3e} (torque scale {scale:.1})"
+    );
     // q'(0) = 0.4 rad/s: the transient is (M q'(0)/tau) e^{-t/tau}.
     assert!(early > 10.0, "the transient of q'(0) shows: {early}");
-    assert!(late < 1e-4 * scale, "residual {late:e} vs torque scale {scale}");
+    assert!(
+        late < 1e-4 * scale,
+        "residual {late:e} vs torque scale {scale}"
+    );
     assert!((reg.hf_one() - 1.0).abs() < 1e-12);
 }
 
@@ -142,7 +208,11 @@ fn settings_validate_and_round_trip() {
     assert_eq!(back, s);
     let partial: RegressionSettings = toml::from_str("hold = \"zero\"").unwrap();
     assert_eq!(partial.hold, FilterHold::Zero);
-    let e = FilteredRegressor::new(RegressionSettings { time_constant: 0.0, ..s }).unwrap_err();
+    let e = FilteredRegressor::new(RegressionSettings {
+        time_constant: 0.0,
+        ..s
+    })
+    .unwrap_err();
     assert!(e.to_string().contains("regression.time_constant"), "{e}");
     assert!(toml::from_str::<RegressionSettings>("tau = 0.1").is_err());
 }

@@ -17,10 +17,15 @@ where
     T: serde::Deserialize<'de>,
 {
     for (i, slot) in out.iter_mut().enumerate() {
-        *slot = seq.next_element()?.ok_or_else(|| A::Error::invalid_length(i, &format!("{N} elements").as_str()))?;
+        *slot = seq
+            .next_element()?
+            .ok_or_else(|| A::Error::invalid_length(i, &format!("{N} elements").as_str()))?;
     }
     if seq.next_element::<serde::de::IgnoredAny>()?.is_some() {
-        return Err(A::Error::invalid_length(N + 1, &format!("{N} elements").as_str()));
+        return Err(A::Error::invalid_length(
+            N + 1,
+            &format!("{N} elements").as_str(),
+        ));
     }
     Ok(())
 }
@@ -44,7 +49,10 @@ pub mod vector {
     use super::*;
 
     /// Serialize as `[x0, x1, ...]`.
-    pub fn serialize<S: Serializer, const D: usize>(v: &SVector<f64, D>, s: S) -> Result<S::Ok, S::Error> {
+    pub fn serialize<S: Serializer, const D: usize>(
+        v: &SVector<f64, D>,
+        s: S,
+    ) -> Result<S::Ok, S::Error> {
         let mut t = s.serialize_tuple(D)?;
         for x in v.iter() {
             t.serialize_element(x)?;
@@ -53,7 +61,9 @@ pub mod vector {
     }
 
     /// Deserialize from an array of exactly `D` numbers.
-    pub fn deserialize<'de, De: Deserializer<'de>, const D: usize>(d: De) -> Result<SVector<f64, D>, De::Error> {
+    pub fn deserialize<'de, De: Deserializer<'de>, const D: usize>(
+        d: De,
+    ) -> Result<SVector<f64, D>, De::Error> {
         let a = d.deserialize_tuple(D, ArrayVisitor::<D>)?;
         Ok(SVector::from(a))
     }
@@ -121,7 +131,10 @@ mod tests {
 
     #[test]
     fn vectors_and_matrices_round_trip_through_toml_row_major() {
-        let h = Holder { v: Vector4::new(1.0, -2.5, 3.0, 4.0), m: Matrix3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0) };
+        let h = Holder {
+            v: Vector4::new(1.0, -2.5, 3.0, 4.0),
+            m: Matrix3::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0),
+        };
         let text = toml::to_string(&h).unwrap();
         assert!(text.contains("[1.0, 2.0, 3.0]"), "{text}");
         let back: Holder = toml::from_str(&text).unwrap();
@@ -130,8 +143,23 @@ mod tests {
 
     #[test]
     fn wrong_lengths_are_rejected() {
-        assert!(toml::from_str::<Holder>("v = [1.0, 2.0, 3.0]\nm = [[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]").is_err());
-        assert!(toml::from_str::<Holder>("v = [1.0, 2.0, 3.0, 4.0, 5.0]\nm = [[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]").is_err());
-        assert!(toml::from_str::<Holder>("v = [1.0, 2.0, 3.0, 4.0]\nm = [[1.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]").is_err());
+        assert!(
+            toml::from_str::<Holder>(
+                "v = [1.0, 2.0, 3.0]\nm = [[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]"
+            )
+            .is_err()
+        );
+        assert!(
+            toml::from_str::<Holder>(
+                "v = [1.0, 2.0, 3.0, 4.0, 5.0]\nm = [[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]"
+            )
+            .is_err()
+        );
+        assert!(
+            toml::from_str::<Holder>(
+                "v = [1.0, 2.0, 3.0, 4.0]\nm = [[1.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]"
+            )
+            .is_err()
+        );
     }
 }

@@ -1,1 +1,200 @@
+//! Recursive least squares (37) with exponential forgetting, covariance resetting, freezing,
+//! parameter scaling, rate limit (12) and projection (11):
+//! `theta^' = Proj(sat(Gamma tau_a))`, `tau_a = Psi (y - Psi^T theta^) / (1 + nu tr(Psi^T Gamma Psi))`,
+//! `Gamma' = alpha Gamma - Gamma Psi Psi^T Gamma / (1 + nu tr(Psi^T Gamma Psi))`.
+//!
+//! Everything runs in normalised units `theta_n = D^-1 theta` (so `Psi_n = D Psi`), where `rho0 I`,
+//! `rho1`, `rhoM` and `thetaM` mean the same for the mass and the torques.
+//!
+//! # Discretisation (one update per controller sample `dt`, `y` and `Psi` held over the sample)
+//! * **Covariance, information form.** With `P = Gamma^-1` the covariance law is linear,
+//!   `P' = -alpha P + Psi Psi^T / den`, and is integrated exactly over the sample:
+//!   `P+ = e^{-alpha dt} P + c Psi Psi^T / den`, `c = (1 - e^{-alpha dt})/alpha` (`dt` if alpha = 0),
+//!   `Gamma+ = (P+)^-1` by a stack Cholesky factorisation, symmetrised. A sum of an SPD and a
+//!   PSD matrix, so `Gamma` stays symmetric positive definite whatever the step. (Explicit Euler
+//!   on `Gamma` does not: it needs `dt lambda_max(Psi^T Gamma Psi) < 1`, and at the defaults
+//!   `lambda(Psi_n^T Psi_n)` reaches 1e5, i.e. 100 at 1 ms.)
+//! * **Estimate, RLS gain.** The unprojected rate uses the end-of-sample gain,
+//!   `xi = Gamma+ Psi_n (y - Psi_n^T theta_n) c / (dt den)`: `dt xi` is the discrete RLS correction,
+//!   whose gain `Gamma+ c Psi Psi^T` has eigenvalues in `[0, 1)`, so the step never overshoots
+//!   (explicit Euler on `Gamma tau_a` would oscillate for the same stiffness reason). As `dt -> 0`,
+//!   `xi -> Gamma tau_a` of (37). Then `sat` (12), `Proj` (11) with the gain `Gamma+`, an Euler
+//!   step, and a clamp to the box against the step that crosses a face.
+//! * **Freeze.** The covariance update is dropped (`Gamma' = 0`) when the rate limit acts, or when
+//!   it would take `lambda_max(Gamma)` above `rhoM` (and not lower than it was): the discrete form
+//!   of "update while `lambda_max <= rhoM`", which still lets excitation shrink a large `Gamma`.
+//! * **Reset.** After the update, `lambda_min(Gamma) <= rho1` resets `Gamma = rho0 I`.
+//!
+//! The update allocates nothing (4x4 stack Cholesky and symmetric eigenvalues) and cannot fail;
+//! health comes back as [`EstimatorDiagnostics`].
 
+mod settings;
+
+pub use settings::LeastSquaresSettings;
+
+use super::projection::{ParamBox, project};
+use super::rate_limit::saturate_rate;
+use super::regression::Regressor;
+use crate::error::ModelError;
+use crate::{JointVector, ParamMatrix, ParamVector};
+
+/// What one [`LeastSquares::update`] did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EstimatorDiagnostics {
+    /// Smallest eigenvalue of `Gamma` (normalised units) after the update.
+    pub gamma_min_eigenvalue: f64,
+    /// Largest eigenvalue of `Gamma` after the update.
+    pub gamma_max_eigenvalue: f64,
+    /// Covariance resets so far.
+    pub resets: u64,
+    /// Whether this update reset `Gamma` to `rho0 I`.
+    pub reset: bool,
+    /// Whether the projection (11) changed the rate.
+    pub projection_active: bool,
+    /// Whether the rate limit (12) acted.
+    pub rate_limited: bool,
+    /// Whether the covariance update was dropped (rate limited or at `rhoM`).
+    pub frozen: bool,
+    /// Prediction error `y - Psi^T theta^` before the update (N m).
+    pub prediction_error: JointVector,
+}
+
+/// The estimator state: `theta^`, `Gamma` and its information matrix. `Clone`, allocation-free.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LeastSquares {
+    settings: LeastSquaresSettings,
+    /// The box in normalised units.
+    bounds_n: ParamBox,
+    theta_n: ParamVector,
+    rate_n: ParamVector,
+    /// `P = Gamma^-1` (normalised).
+    information: ParamMatrix,
+    gamma: ParamMatrix,
+    eig_range: (f64, f64),
+    resets: u64,
+}
+
+/// Smallest and largest eigenvalue of a symmetric 4x4 matrix.
+fn eigen_range(m: &ParamMatrix) -> (f64, f64) {
+    let ev = m.symmetric_eigenvalues();
+    (ev.min(), ev.max())
+}
+
+fn symmetrise(m: &ParamMatrix) -> ParamMatrix {
+    (m + m.transpose()) * 0.5
+}
+
+impl LeastSquares {
+    /// An estimator at `theta0` with `Gamma = rho0 I`; fails on invalid settings.
+    pub fn new(settings: LeastSquaresSettings) -> Result<Self, ModelError> {
+        settings.validate()?;
+        let rho0 = settings.rho0;
+        Ok(Self {
+            bounds_n: settings.bounds.scaled_down(&settings.scale),
+            theta_n: settings.theta0.component_div(&settings.scale),
+            rate_n: ParamVector::zeros(),
+            information: ParamMatrix::identity() / rho0,
+            gamma: ParamMatrix::identity() * rho0,
+            eig_range: (rho0, rho0),
+            resets: 0,
+            settings,
+        })
+    }
+
+    /// The settings in use.
+    pub fn settings(&self) -> &LeastSquaresSettings {
+        &self.settings
+    }
+
+    /// Current estimate `theta^ = [mL (kg), Tn1, Tn2, Tn3 (N m)]`.
+    pub fn theta_hat(&self) -> ParamVector {
+        self.theta_n.component_mul(&self.settings.scale)
+    }
+
+    /// The rate `theta^'` applied in the last update (kg/s, N m/s); the DIARC law's (27) uses it.
+    pub fn theta_hat_rate(&self) -> ParamVector {
+        self.rate_n.component_mul(&self.settings.scale)
+    }
+
+    /// `Gamma` in normalised units.
+    pub fn gamma(&self) -> &ParamMatrix {
+        &self.gamma
+    }
+
+    /// `Gamma` in physical units, `D Gamma_n D`.
+    pub fn gamma_physical(&self) -> ParamMatrix {
+        let d = ParamMatrix::from_diagonal(&self.settings.scale);
+        d * self.gamma * d
+    }
+
+    /// Covariance resets so far.
+    pub fn resets(&self) -> u64 {
+        self.resets
+    }
+
+    /// One estimator update with the regression sample `y = Psi^T theta` (`y` in N m, `Psi` from
+    /// [`super::FilteredRegressor`]) over the sample time `dt` (s). A non-positive or non-finite
+    /// `dt` leaves the state unchanged.
+    pub fn update(&mut self, y: &JointVector, psi: &Regressor, dt: f64) -> EstimatorDiagnostics {
+        let s = &self.settings;
+        let psi_n = Regressor::from_fn(|i, j| s.scale[i] * psi[(i, j)]);
+        let error = y - psi_n.transpose() * self.theta_n;
+        let mut diag = EstimatorDiagnostics {
+            gamma_min_eigenvalue: self.eig_range.0,
+            gamma_max_eigenvalue: self.eig_range.1,
+            resets: self.resets,
+            reset: false,
+            projection_active: false,
+            rate_limited: false,
+            frozen: true,
+            prediction_error: error,
+        };
+        if !(dt > 0.0 && dt.is_finite()) {
+            return diag;
+        }
+        let den = 1.0 + s.nu * (psi_n.transpose() * self.gamma * psi_n).trace();
+        let decay = (-s.alpha * dt).exp();
+        let c = if s.alpha > 0.0 {
+            -(-s.alpha * dt).exp_m1() / s.alpha
+        } else {
+            dt
+        };
+        let info_next =
+            symmetrise(&(self.information * decay + psi_n * psi_n.transpose() * (c / den)));
+        let gamma_next = info_next.cholesky().map(|ch| symmetrise(&ch.inverse()));
+        // Gain for this sample: the end-of-sample one (falls back to the current on a failed factorisation).
+        let gain = gamma_next.unwrap_or(self.gamma);
+        let xi = gain * psi_n * error * (c / (dt * den));
+        let sat = saturate_rate(&xi, &ParamVector::repeat(1.0), s.rate_limit);
+        diag.rate_limited = sat.limited;
+        if let Some(g) = gamma_next
+            && !sat.limited
+        {
+            let range = eigen_range(&g);
+            if range.0 > 0.0 && (range.1 <= s.rho_max || range.1 <= self.eig_range.1) {
+                (self.information, self.gamma, self.eig_range) = (info_next, g, range);
+                diag.frozen = false;
+            }
+        }
+        let proj = project(&self.bounds_n, &self.theta_n, &sat.rate, &gain);
+        diag.projection_active = proj.active;
+        self.rate_n = proj.rate;
+        self.theta_n = self.bounds_n.clamp(&(self.theta_n + proj.rate * dt));
+        if self.eig_range.0 <= s.rho1 {
+            self.information = ParamMatrix::identity() / s.rho0;
+            self.gamma = ParamMatrix::identity() * s.rho0;
+            self.eig_range = (s.rho0, s.rho0);
+            self.resets += 1;
+            diag.reset = true;
+        }
+        (
+            diag.gamma_min_eigenvalue,
+            diag.gamma_max_eigenvalue,
+            diag.resets,
+        ) = (self.eig_range.0, self.eig_range.1, self.resets);
+        diag
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -35,7 +35,12 @@ pub struct Reference {
 impl Reference {
     /// Standing still at `q` (all derivatives zero).
     pub fn at_rest(q: JointVector) -> Self {
-        Self { qd: q, qd_dot: JointVector::zeros(), qd_ddot: JointVector::zeros(), qd_dddot: JointVector::zeros() }
+        Self {
+            qd: q,
+            qd_dot: JointVector::zeros(),
+            qd_ddot: JointVector::zeros(),
+            qd_dddot: JointVector::zeros(),
+        }
     }
 }
 
@@ -101,25 +106,44 @@ pub(crate) mod test_support {
 
     /// Each derivative agrees with a central finite difference of the one below it, at `t`.
     /// `h` is the difference step (s); the tolerance is relative to the derivative's size.
-    pub fn assert_derivatives_match_finite_differences(traj: &Trajectory, t: f64, h: f64, tol: f64) {
+    pub fn assert_derivatives_match_finite_differences(
+        traj: &Trajectory,
+        t: f64,
+        h: f64,
+        tol: f64,
+    ) {
         let (a, b) = (traj.reference(t - h), traj.reference(t + h));
         let here = traj.reference(t);
         let pairs = [
             ("qd_dot", (b.qd - a.qd) / (2.0 * h), here.qd_dot),
             ("qd_ddot", (b.qd_dot - a.qd_dot) / (2.0 * h), here.qd_ddot),
-            ("qd_dddot", (b.qd_ddot - a.qd_ddot) / (2.0 * h), here.qd_dddot),
+            (
+                "qd_dddot",
+                (b.qd_ddot - a.qd_ddot) / (2.0 * h),
+                here.qd_dddot,
+            ),
         ];
         for (name, fd, exact) in pairs {
             let err = (fd - exact).amax();
-            assert!(err <= tol * (1.0 + exact.amax()), "{name} at t = {t}: fd {fd:?} vs exact {exact:?} (err {err:e})");
+            assert!(
+                err <= tol * (1.0 + exact.amax()),
+                "{name} at t = {t}: fd {fd:?} vs exact {exact:?} (err {err:e})"
+            );
         }
     }
 
     /// No jump in qd, qd', qd'' across `t` (qd''' may jump at pulse edges, knots and ends).
     pub fn assert_c2_at(traj: &Trajectory, t: f64, tol: f64) {
         let (a, b) = (traj.reference(t - 1e-9), traj.reference(t + 1e-9));
-        for (name, x, y) in [("qd", a.qd, b.qd), ("qd_dot", a.qd_dot, b.qd_dot), ("qd_ddot", a.qd_ddot, b.qd_ddot)] {
-            assert!((x - y).amax() <= tol, "{name} jumps at t = {t}: {x:?} vs {y:?}");
+        for (name, x, y) in [
+            ("qd", a.qd, b.qd),
+            ("qd_dot", a.qd_dot, b.qd_dot),
+            ("qd_ddot", a.qd_ddot, b.qd_ddot),
+        ] {
+            assert!(
+                (x - y).amax() <= tol,
+                "{name} jumps at t = {t}: {x:?} vs {y:?}"
+            );
         }
     }
 }
@@ -144,6 +168,11 @@ mod tests {
                     frequency = [0.5, 0.5, 0.5]\nphase = [0.0, 0.0, 0.0]\nspeed = 3.0\n";
         assert!(toml::from_str::<Trajectory>(text).is_err());
         let ok = text.replace("speed = 3.0\n", "");
-        assert!(toml::from_str::<Trajectory>(&ok).unwrap().validate().is_ok());
+        assert!(
+            toml::from_str::<Trajectory>(&ok)
+                .unwrap()
+                .validate()
+                .is_ok()
+        );
     }
 }

@@ -63,8 +63,18 @@ fn step_response(w: f64, r: f64) -> [f64; 4] {
 
 impl PulseTrain {
     /// Build and validate.
-    pub fn new(offset: JointVector, amplitude: JointVector, period: f64, bandwidth: f64) -> Result<Self, ModelError> {
-        let p = Self { offset, amplitude, period, bandwidth };
+    pub fn new(
+        offset: JointVector,
+        amplitude: JointVector,
+        period: f64,
+        bandwidth: f64,
+    ) -> Result<Self, ModelError> {
+        let p = Self {
+            offset,
+            amplitude,
+            period,
+            bandwidth,
+        };
         p.validate()?;
         Ok(p)
     }
@@ -142,7 +152,10 @@ mod tests {
         let low = p.reference(7.999);
         assert!((low.qd - p.offset).amax() < 6e-4 * p.amplitude.amax());
         // A slow filter settles fully: the closed form reaches q0 + A to rounding.
-        let slow = PulseTrain { period: 400.0, ..PulseTrain::default() };
+        let slow = PulseTrain {
+            period: 400.0,
+            ..PulseTrain::default()
+        };
         assert!((slow.reference(199.0).qd - (p.offset + p.amplitude)).amax() < 1e-14);
     }
 
@@ -152,7 +165,13 @@ mod tests {
         let p = PulseTrain::default();
         let w = p.bandwidth;
         let h = 1e-4;
-        let pulse = |t: f64| if t.rem_euclid(p.period) < 0.5 * p.period { 1.0 } else { 0.0 };
+        let pulse = |t: f64| {
+            if t.rem_euclid(p.period) < 0.5 * p.period {
+                1.0
+            } else {
+                0.0
+            }
+        };
         let f = |x: [f64; 3], u: f64| [w * (u - x[0]), w * (x[0] - x[1]), w * (x[1] - x[2])];
         let mut x = [0.0; 3];
         let steps = 100_000; // 10 s; the edges at 0, 4, 8 s fall on step boundaries
@@ -163,10 +182,18 @@ mod tests {
             let k2 = f(std::array::from_fn(|i| x[i] + 0.5 * h * k1[i]), u);
             let k3 = f(std::array::from_fn(|i| x[i] + 0.5 * h * k2[i]), u);
             let k4 = f(std::array::from_fn(|i| x[i] + h * k3[i]), u);
-            x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+            x = std::array::from_fn(|i| {
+                x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+            });
             if (k + 1) % 1000 == 0 {
                 let exact = p.filtered_pulse((k + 1) as f64 * h);
-                assert!((x[2] - exact[0]).abs() < 1e-12, "t = {}: rk4 {} vs {}", (k + 1) as f64 * h, x[2], exact[0]);
+                assert!(
+                    (x[2] - exact[0]).abs() < 1e-12,
+                    "t = {}: rk4 {} vs {}",
+                    (k + 1) as f64 * h,
+                    x[2],
+                    exact[0]
+                );
             }
         }
     }
@@ -199,9 +226,28 @@ mod tests {
     #[test]
     fn invalid_parameters_are_named() {
         let e = PulseTrain::new(JointVector::zeros(), JointVector::zeros(), 8.0, 0.0).unwrap_err();
-        assert!(e.to_string().contains("trajectory.pulse_train.bandwidth"), "{e}");
-        let e = PulseTrain::new(JointVector::new(0.0, f64::NAN, 0.0), JointVector::zeros(), 8.0, 3.0).unwrap_err();
-        assert!(e.to_string().contains("trajectory.pulse_train.offset[1]"), "{e}");
-        assert!(PulseTrain { period: -1.0, ..PulseTrain::default() }.validate().is_err());
+        assert!(
+            e.to_string().contains("trajectory.pulse_train.bandwidth"),
+            "{e}"
+        );
+        let e = PulseTrain::new(
+            JointVector::new(0.0, f64::NAN, 0.0),
+            JointVector::zeros(),
+            8.0,
+            3.0,
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("trajectory.pulse_train.offset[1]"),
+            "{e}"
+        );
+        assert!(
+            PulseTrain {
+                period: -1.0,
+                ..PulseTrain::default()
+            }
+            .validate()
+            .is_err()
+        );
     }
 }

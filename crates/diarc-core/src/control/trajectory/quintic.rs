@@ -29,8 +29,18 @@ pub struct Quintic {
 
 impl Quintic {
     /// Build and validate.
-    pub fn new(start: JointVector, end: JointVector, start_time: f64, duration: f64) -> Result<Self, ModelError> {
-        let q = Self { start, end, start_time, duration };
+    pub fn new(
+        start: JointVector,
+        end: JointVector,
+        start_time: f64,
+        duration: f64,
+    ) -> Result<Self, ModelError> {
+        let q = Self {
+            start,
+            end,
+            start_time,
+            duration,
+        };
         q.validate()?;
         Ok(q)
     }
@@ -60,7 +70,12 @@ impl Quintic {
         let s_2 = 60.0 * sigma * (1.0 - 3.0 * sigma + 2.0 * s2) / (d * d);
         let s_3 = 60.0 * (1.0 - 6.0 * sigma + 6.0 * s2) / (d * d * d);
         let delta = self.end - self.start;
-        Reference { qd: self.start + delta * s, qd_dot: delta * s1, qd_ddot: delta * s_2, qd_dddot: delta * s_3 }
+        Reference {
+            qd: self.start + delta * s,
+            qd_dot: delta * s1,
+            qd_ddot: delta * s_2,
+            qd_dddot: delta * s_3,
+        }
     }
 }
 
@@ -71,7 +86,13 @@ mod tests {
     use super::*;
 
     fn example() -> Quintic {
-        Quintic::new(JointVector::new(0.0, 0.35, -1.4), JointVector::new(0.3, 0.6, -1.0), 0.5, 2.0).unwrap()
+        Quintic::new(
+            JointVector::new(0.0, 0.35, -1.4),
+            JointVector::new(0.3, 0.6, -1.0),
+            0.5,
+            2.0,
+        )
+        .unwrap()
     }
 
     #[test]

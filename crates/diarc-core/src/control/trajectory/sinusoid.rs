@@ -29,8 +29,18 @@ pub struct Sinusoid {
 
 impl Sinusoid {
     /// Build and validate.
-    pub fn new(offset: JointVector, amplitude: JointVector, frequency: JointVector, phase: JointVector) -> Result<Self, ModelError> {
-        let s = Self { offset, amplitude, frequency, phase };
+    pub fn new(
+        offset: JointVector,
+        amplitude: JointVector,
+        frequency: JointVector,
+        phase: JointVector,
+    ) -> Result<Self, ModelError> {
+        let s = Self {
+            offset,
+            amplitude,
+            frequency,
+            phase,
+        };
         s.validate()?;
         Ok(s)
     }
@@ -41,7 +51,12 @@ impl Sinusoid {
         check_finite_vector("trajectory.sinusoid.amplitude", &self.amplitude)?;
         check_finite_vector("trajectory.sinusoid.phase", &self.phase)?;
         for (i, f) in self.frequency.iter().enumerate() {
-            check_range(&format!("trajectory.sinusoid.frequency[{i}]"), *f, 0.0, f64::MAX)?;
+            check_range(
+                &format!("trajectory.sinusoid.frequency[{i}]"),
+                *f,
+                0.0,
+                f64::MAX,
+            )?;
         }
         Ok(())
     }
@@ -56,7 +71,11 @@ impl Sinusoid {
             qd: self.offset + a.component_mul(&s),
             qd_dot: a.component_mul(&w).component_mul(&c),
             qd_ddot: -a.component_mul(&w).component_mul(&w).component_mul(&s),
-            qd_dddot: -a.component_mul(&w).component_mul(&w).component_mul(&w).component_mul(&c),
+            qd_dddot: -a
+                .component_mul(&w)
+                .component_mul(&w)
+                .component_mul(&w)
+                .component_mul(&c),
         }
     }
 }
@@ -80,13 +99,25 @@ mod tests {
         for i in 0..100 {
             assert_derivatives_match_finite_differences(&traj, i as f64 * 0.073, 1e-5, 1e-7);
         }
-        assert!((s.reference(0.0).qd - (s.offset + s.amplitude.component_mul(&s.phase.map(f64::sin)))).amax() < 1e-15);
+        assert!(
+            (s.reference(0.0).qd - (s.offset + s.amplitude.component_mul(&s.phase.map(f64::sin))))
+                .amax()
+                < 1e-15
+        );
     }
 
     #[test]
     fn negative_frequency_is_rejected() {
-        let e = Sinusoid::new(JointVector::zeros(), JointVector::zeros(), JointVector::new(1.0, -1.0, 0.0), JointVector::zeros())
-            .unwrap_err();
-        assert!(e.to_string().contains("trajectory.sinusoid.frequency[1]"), "{e}");
+        let e = Sinusoid::new(
+            JointVector::zeros(),
+            JointVector::zeros(),
+            JointVector::new(1.0, -1.0, 0.0),
+            JointVector::zeros(),
+        )
+        .unwrap_err();
+        assert!(
+            e.to_string().contains("trajectory.sinusoid.frequency[1]"),
+            "{e}"
+        );
     }
 }

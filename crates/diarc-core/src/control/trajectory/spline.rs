@@ -54,20 +54,32 @@ pub struct SampledTrajectory {
 impl TryFrom<SampledSpec> for SampledTrajectory {
     type Error = ModelError;
     fn try_from(s: SampledSpec) -> Result<Self, ModelError> {
-        Self::new(s.times, s.positions.into_iter().map(JointVector::from).collect(), s.boundary)
+        Self::new(
+            s.times,
+            s.positions.into_iter().map(JointVector::from).collect(),
+            s.boundary,
+        )
     }
 }
 
 impl From<SampledTrajectory> for SampledSpec {
     fn from(s: SampledTrajectory) -> Self {
-        Self { times: s.times, positions: s.positions.iter().map(|p| [p.x, p.y, p.z]).collect(), boundary: s.boundary }
+        Self {
+            times: s.times,
+            positions: s.positions.iter().map(|p| [p.x, p.y, p.z]).collect(),
+            boundary: s.boundary,
+        }
     }
 }
 
 impl SampledTrajectory {
     /// Build from at least two samples with strictly increasing finite times (s) and finite
     /// positions (rad).
-    pub fn new(times: Vec<f64>, positions: Vec<JointVector>, boundary: SplineBoundary) -> Result<Self, ModelError> {
+    pub fn new(
+        times: Vec<f64>,
+        positions: Vec<JointVector>,
+        boundary: SplineBoundary,
+    ) -> Result<Self, ModelError> {
         let field = "trajectory.sampled";
         if times.len() != positions.len() {
             return Err(ModelError::invalid(
@@ -77,7 +89,11 @@ impl SampledTrajectory {
             ));
         }
         if times.len() < 2 {
-            return Err(ModelError::invalid(format!("{field}.times"), format!("{} samples", times.len()), "at least 2"));
+            return Err(ModelError::invalid(
+                format!("{field}.times"),
+                format!("{} samples", times.len()),
+                "at least 2",
+            ));
         }
         for (k, t) in times.iter().enumerate() {
             check_finite(&format!("{field}.times[{k}]"), *t)?;
@@ -95,7 +111,12 @@ impl SampledTrajectory {
             }
         }
         let second = solve_second_derivatives(&times, &positions, boundary);
-        Ok(Self { times, positions, second, boundary })
+        Ok(Self {
+            times,
+            positions,
+            second,
+            boundary,
+        })
     }
 
     /// Sample times (s).
@@ -151,7 +172,9 @@ impl SampledTrajectory {
         let b = 1.0 - a;
         let h6 = h * h / 6.0;
         Reference {
-            qd: q[k] * a + q[k + 1] * b + (m[k] * (a * a * a - a) + m[k + 1] * (b * b * b - b)) * h6,
+            qd: q[k] * a
+                + q[k + 1] * b
+                + (m[k] * (a * a * a - a) + m[k + 1] * (b * b * b - b)) * h6,
             qd_dot: (q[k + 1] - q[k]) / h - m[k] * ((3.0 * a * a - 1.0) * h / 6.0)
                 + m[k + 1] * ((3.0 * b * b - 1.0) * h / 6.0),
             qd_ddot: m[k] * a + m[k + 1] * b,
@@ -163,7 +186,11 @@ impl SampledTrajectory {
 /// Knot second derivatives `M` of the cubic spline: the tridiagonal system
 /// `h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1} = 6 (slope_k - slope_{k-1})` with the
 /// end rows of `boundary`, solved by the Thomas algorithm (the matrix is diagonally dominant).
-fn solve_second_derivatives(t: &[f64], q: &[JointVector], boundary: SplineBoundary) -> Vec<JointVector> {
+fn solve_second_derivatives(
+    t: &[f64],
+    q: &[JointVector],
+    boundary: SplineBoundary,
+) -> Vec<JointVector> {
     let n = t.len();
     let h = |k: usize| t[k + 1] - t[k];
     let slope = |k: usize| (q[k + 1] - q[k]) / h(k);
@@ -197,88 +224,5 @@ fn solve_second_derivatives(t: &[f64], q: &[JointVector], boundary: SplineBounda
 }
 
 #[cfg(test)]
-mod tests {
-    use super::super::Trajectory;
-    use super::super::test_support::*;
-    use super::*;
-
-    fn samples(boundary: SplineBoundary) -> SampledTrajectory {
-        let times: Vec<f64> = (0..12).map(|k| 0.3 * k as f64 + 0.05 * (k as f64).sin()).collect();
-        let positions = times.iter().map(|&t| JointVector::new(t.sin(), 0.35 + 0.2 * (2.0 * t).cos(), -1.4 + 0.1 * t)).collect();
-        SampledTrajectory::new(times, positions, boundary).unwrap()
-    }
-
-    #[test]
-    fn interpolates_the_samples_and_is_c2_at_the_knots() {
-        for boundary in [SplineBoundary::Rest, SplineBoundary::Natural] {
-            let s = samples(boundary);
-            let traj = Trajectory::Sampled(s.clone());
-            for (t, q) in s.times().iter().zip(s.positions()) {
-                assert!((s.reference(*t).qd - q).amax() < 1e-14);
-            }
-            for t in &s.times()[1..s.times().len() - 1] {
-                assert_c2_at(&traj, *t, 1e-7);
-            }
-        }
-    }
-
-    #[test]
-    fn derivatives_match_finite_differences_inside_intervals() {
-        for boundary in [SplineBoundary::Rest, SplineBoundary::Natural] {
-            let s = samples(boundary);
-            let traj = Trajectory::Sampled(s.clone());
-            for w in s.times().windows(2) {
-                for f in [0.25, 0.5, 0.75] {
-                    assert_derivatives_match_finite_differences(&traj, w[0] + f * (w[1] - w[0]), 1e-6, 1e-6);
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn end_conditions_hold() {
-        let rest = samples(SplineBoundary::Rest);
-        let (t0, tn) = (rest.times()[0], *rest.times().last().unwrap());
-        assert!(rest.reference(t0).qd_dot.amax() < 1e-13 && rest.reference(tn).qd_dot.amax() < 1e-13);
-        assert_eq!(rest.reference(tn + 5.0), Reference::at_rest(*rest.positions().last().unwrap()));
-        assert_eq!(rest.reference(t0 - 1.0), Reference::at_rest(rest.positions()[0]));
-        let natural = Trajectory::Sampled(samples(SplineBoundary::Natural));
-        assert!(natural.reference(t0).qd_ddot.amax() < 1e-13 && natural.reference(tn).qd_ddot.amax() < 1e-13);
-        assert_c2_at(&natural, t0, 1e-7);
-        assert_c2_at(&natural, tn, 1e-7);
-    }
-
-    #[test]
-    fn reproduces_a_cubic_exactly_with_matching_end_conditions() {
-        // A natural spline through samples of a straight line is the line.
-        let times: Vec<f64> = vec![0.0, 0.4, 1.1, 1.5, 2.0];
-        let line = |t: f64| JointVector::new(1.0 + 2.0 * t, -t, 0.5 * t);
-        let s = SampledTrajectory::new(times.clone(), times.iter().map(|&t| line(t)).collect(), SplineBoundary::Natural).unwrap();
-        for t in [0.1, 0.77, 1.9] {
-            assert!((s.reference(t).qd - line(t)).amax() < 1e-14);
-            assert!((s.reference(t).qd_dot - JointVector::new(2.0, -1.0, 0.5)).amax() < 1e-13);
-        }
-    }
-
-    #[test]
-    fn bad_samples_are_rejected_with_the_field() {
-        let q = vec![JointVector::zeros(); 3];
-        let e = SampledTrajectory::new(vec![0.0, 1.0, 1.0], q.clone(), SplineBoundary::Rest).unwrap_err();
-        assert!(e.to_string().contains("trajectory.sampled.times[2]"), "{e}");
-        let e = SampledTrajectory::new(vec![0.0, f64::INFINITY, 2.0], q.clone(), SplineBoundary::Rest).unwrap_err();
-        assert!(matches!(e, ModelError::NotFinite { .. }), "{e}");
-        assert!(SampledTrajectory::new(vec![0.0, 1.0], q.clone(), SplineBoundary::Rest).is_err());
-        assert!(SampledTrajectory::new(vec![0.0], vec![JointVector::zeros()], SplineBoundary::Rest).is_err());
-    }
-
-    #[test]
-    fn round_trips_through_toml_and_validates_on_load() {
-        let traj = Trajectory::Sampled(samples(SplineBoundary::Natural));
-        let text = toml::to_string(&traj).unwrap();
-        let back: Trajectory = toml::from_str(&text).unwrap();
-        assert_eq!(back, traj);
-        let unsorted = "kind = \"sampled\"\ntimes = [0.0, 2.0, 1.0]\npositions = [[0.0,0.0,0.0],[1.0,0.0,0.0],[2.0,0.0,0.0]]\n";
-        let e = toml::from_str::<Trajectory>(unsorted).unwrap_err();
-        assert!(e.to_string().contains("times[2]"), "{e}");
-    }
-}
+#[path = "spline_tests.rs"]
+mod tests;

@@ -1,0 +1,96 @@
+//! Settings of the least-squares estimator (37), with the defaults of default-model.md.
+
+use crate::control::projection::ParamBox;
+use crate::control::serde_matrix::vector;
+use crate::error::{ModelError, check_positive, check_range};
+use crate::{N_PARAMS, ParamVector};
+use serde::{Deserialize, Serialize};
+
+/// Settings of [`super::LeastSquares`]. `Gamma`, `rho0`, `rho1`, `rho_max` and `rate_limit` are in
+/// normalised units (`theta_n = D^-1 theta`, `D = diag(scale)`); `bounds` and `theta0` are physical.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct LeastSquaresSettings {
+    /// Forgetting factor `alpha` (1/s), >= 0.
+    pub alpha: f64,
+    /// Normalisation `nu` of `1 + nu tr(Psi^T Gamma Psi)`, >= 0.
+    pub nu: f64,
+    /// Covariance after a reset, `Gamma = rho0 I`, and initially.
+    pub rho0: f64,
+    /// Reset threshold: `Gamma` is reset when `lambda_min(Gamma) <= rho1` (`0 < rho1 < rho0`).
+    pub rho1: f64,
+    /// Upper bound `rhoM` on `lambda_max(Gamma)` (`> rho0`): updates that would exceed it are frozen.
+    pub rho_max: f64,
+    /// Rate limit `thetaM` (1/s) on `|D^-1 theta^'|` (12).
+    pub rate_limit: f64,
+    /// Parameter scale `D` (kg, N m, N m, N m), each > 0.
+    #[serde(with = "vector")]
+    pub scale: ParamVector,
+    /// The known parameter box `[theta_min, theta_max]` (kg, N m).
+    pub bounds: ParamBox,
+    /// Initial estimate `theta^(0)` (kg, N m), inside `bounds`.
+    #[serde(with = "vector")]
+    pub theta0: ParamVector,
+}
+
+impl Default for LeastSquaresSettings {
+    /// default-model.md, "Estimator": alpha 0.5, nu 0, rho0 1, rho1 1e-7, rhoM 10, thetaM 10,
+    /// D = diag(20, 30, 30, 30), theta1 in [0, 50] kg, theta2 in [-60, 60] N m, theta0 = [10, 0, 0, 0].
+    fn default() -> Self {
+        Self {
+            alpha: 0.5,
+            nu: 0.0,
+            rho0: 1.0,
+            rho1: 1e-7,
+            rho_max: 10.0,
+            rate_limit: 10.0,
+            scale: ParamVector::new(20.0, 30.0, 30.0, 30.0),
+            bounds: ParamBox {
+                min: ParamVector::new(0.0, -60.0, -60.0, -60.0),
+                max: ParamVector::new(50.0, 60.0, 60.0, 60.0),
+            },
+            theta0: ParamVector::new(10.0, 0.0, 0.0, 0.0),
+        }
+    }
+}
+
+impl LeastSquaresSettings {
+    /// Check every field; errors name `least_squares.<field>`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let f = |name: &str| format!("least_squares.{name}");
+        check_range(&f("alpha"), self.alpha, 0.0, f64::MAX)?;
+        check_range(&f("nu"), self.nu, 0.0, f64::MAX)?;
+        check_positive(&f("rho0"), self.rho0)?;
+        check_positive(&f("rho1"), self.rho1)?;
+        if self.rho1 >= self.rho0 {
+            return Err(ModelError::OutOfRange {
+                field: f("rho1"),
+                value: self.rho1,
+                min: 0.0,
+                max: self.rho0,
+            });
+        }
+        check_range(&f("rho_max"), self.rho_max, self.rho0, f64::MAX)?;
+        if self.rho_max == self.rho0 {
+            return Err(ModelError::invalid(
+                f("rho_max"),
+                self.rho_max,
+                format!("greater than rho0 = {}", self.rho0),
+            ));
+        }
+        check_positive(&f("rate_limit"), self.rate_limit)?;
+        for i in 0..N_PARAMS {
+            check_positive(&f(&format!("scale[{i}]")), self.scale[i])?;
+        }
+        self.bounds.validate(&f("bounds"))?;
+        for i in 0..N_PARAMS {
+            check_range(
+                &f(&format!("theta0[{i}]")),
+                self.theta0[i],
+                self.bounds.min[i],
+                self.bounds.max[i],
+            )?;
+        }
+        Ok(())
+    }
+}
