@@ -108,11 +108,11 @@ fn omega1_from_velocity_matches_filtering_the_acceleration_term_directly() {
     );
     assert!(size > 1.0, "Omega1 is of order {size}");
     assert!(
-        linear < 1e-3 * size,
+        linear < 1e-4 * size,
         "linear hold at 1 ms: {linear:e} of {size}"
     );
     assert!(
-        linear_fine < 2e-5 * size,
+        linear_fine < 1e-6 * size,
         "linear hold at 0.1 ms: {linear_fine:e} of {size}"
     );
     // The zero-order hold is first order, about dt/(2 tau) d(Mc q')/dt.
@@ -181,7 +181,7 @@ fn regression_residual_vanishes_after_the_filter_transient_for_design_model_data
     // q'(0) = 0.4 rad/s: the transient is (M q'(0)/tau) e^{-t/tau}.
     assert!(early > 10.0, "the transient of q'(0) shows: {early}");
     assert!(
-        late < 1e-4 * scale,
+        late < 1e-5 * scale,
         "residual {late:e} vs torque scale {scale}"
     );
     assert!((reg.hf_one() - 1.0).abs() < 1e-12);
