@@ -17,6 +17,9 @@
 //!
 //! Setup returns typed errors ([`ModelError`]); nothing on the control step allocates or fails.
 
+// Index loops over joints read like the equations they implement.
+#![allow(clippy::needless_range_loop)]
+
 pub mod arm;
 pub mod control;
 pub mod error;

@@ -1,7 +1,6 @@
 //! Forward-mode dual numbers through the generic hydraulics code: the derivative part equals the
 //! closed-form derivatives, proving the code is generic over [`crate::scalar::Scalar`].
 
-#[cfg(diarc_dual_tests)]
 mod tests {
     use num_dual::Dual64;
     use proptest::prelude::*;

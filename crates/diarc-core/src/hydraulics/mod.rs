@@ -39,10 +39,5 @@ pub use options::PlantOptions;
 pub use orifice::{flow_gains, load_flow_gain, regularised_root, valve_flows};
 pub use params::{CylinderParams, HydraulicNumerics, HydraulicParams};
 
-// Dual-number tests need num-dual's `nalgebra` feature (it implements `RealField` for `Dual64`),
-// which the workspace manifest currently turns off (`default-features = false`). Until the
-// manifest enables it, run them with
-// `RUSTFLAGS="--cfg diarc_dual_tests" cargo test -p diarc-core --features num-dual/nalgebra`.
 #[cfg(test)]
-#[allow(unexpected_cfgs)]
 mod dual_tests;
