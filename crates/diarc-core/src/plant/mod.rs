@@ -1,0 +1,124 @@
+//! The plant: the rigid arm (1) driven by three valve-controlled single-rod cylinders (5)-(8).
+//!
+//! State `x = (q, q', P1, P2, xv)`: joint angles (rad), rates (rad/s), cap and rod chamber
+//! pressures (Pa) and valve spool positions (V; used only when the optional valve lag is on,
+//! otherwise the spool follows the saturated command instantly, as in the paper).
+//! [`Plant::derivative`] is `x' = f(t, x, u, T)`, allocation-free, for any integrator.
+
+mod equilibrium;
+mod state;
+
+pub use state::{PLANT_STATE_DIM, PlantState, PlantVector};
+
+use crate::JointVector;
+use crate::arm::{ArmModel, forward_dynamics};
+use crate::error::{ModelError, check_range};
+use crate::hydraulics::{
+    ActuatorInputs, ActuatorOutputs, HydraulicParams, PlantOptions, evaluate_actuators,
+};
+
+/// The true plant of a simulation: arm, hydraulics, optional effects and the true payload.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plant {
+    /// The arm (links, joints, payload frame).
+    pub arm: ArmModel,
+    /// Supply, fluid, cylinders and valves.
+    pub hydraulics: HydraulicParams,
+    /// Optional effects beyond the paper's model (valve lag, leakage, friction, deadband).
+    pub options: PlantOptions,
+    /// True payload mass `mL` (kg).
+    pub payload_mass: f64,
+}
+
+impl Plant {
+    /// Build a plant, validating the hydraulic data, the options and the payload mass
+    /// (0 ..= 1000 kg).
+    pub fn new(
+        arm: ArmModel,
+        hydraulics: HydraulicParams,
+        options: PlantOptions,
+        payload_mass: f64,
+    ) -> Result<Self, ModelError> {
+        hydraulics.validate()?;
+        options.validate(hydraulics.input_saturation)?;
+        check_range("plant.payload_mass", payload_mass, 0.0, 1000.0)?;
+        Ok(Self {
+            arm,
+            hydraulics,
+            options,
+            payload_mass,
+        })
+    }
+
+    /// The paper's plant: default arm and hydraulics, no optional effects, 20 kg payload.
+    pub fn default_arm() -> Self {
+        Self::new(
+            ArmModel::default_arm(),
+            HydraulicParams::default_arm(),
+            PlantOptions::default(),
+            20.0,
+        )
+        .expect("the embedded defaults are valid (tested)")
+    }
+
+    /// Whether the spool is a state (first-order valve lag on).
+    pub fn has_valve_lag(&self) -> bool {
+        self.options.valve_time_constant > 0.0
+    }
+
+    /// Evaluate the actuators at state `x` with valve command `u` (V).
+    pub fn actuators(&self, x: &PlantState, command: &JointVector) -> ActuatorOutputs {
+        let spool = if self.has_valve_lag() {
+            x.spool
+        } else {
+            *command
+        };
+        let inputs = ActuatorInputs {
+            q: x.q,
+            q_dot: x.q_dot,
+            p_cap: x.p_cap,
+            p_rod: x.p_rod,
+            spool,
+        };
+        evaluate_actuators(&self.hydraulics, &self.options, &inputs)
+    }
+
+    /// The state derivative `x' = f(t, x, u, T)` for valve command `u` (V, saturated inside)
+    /// and disturbance torque `T` (N m) added to (1). Allocation-free; never fails (a
+    /// non-finite input yields a non-finite derivative, which the simulator detects).
+    pub fn derivative(
+        &self,
+        _t: f64,
+        x: &PlantVector,
+        command: &JointVector,
+        disturbance: &JointVector,
+    ) -> PlantVector {
+        let s = PlantState::from_vector(x);
+        let act = self.actuators(&s, command);
+        let tau = act.joint_torque + disturbance;
+        let q_ddot = forward_dynamics(&self.arm, &s.q, &s.q_dot, &tau, self.payload_mass);
+        let spool_rate = if self.has_valve_lag() {
+            JointVector::from_fn(|i, _| {
+                crate::hydraulics::spool_rate(
+                    &self.options,
+                    self.hydraulics.input_saturation,
+                    command[i],
+                    s.spool[i],
+                )
+            })
+        } else {
+            JointVector::zeros()
+        };
+        PlantState {
+            q: s.q_dot,
+            q_dot: q_ddot,
+            p_cap: act.p_cap_rate,
+            p_rod: act.p_rod_rate,
+            spool: spool_rate,
+        }
+        .to_vector()
+    }
+}
+
+#[cfg(test)]
+mod tests;
