@@ -12,6 +12,7 @@
 //! Everything on the control step is allocation-free and cannot fail; it reports its health as
 //! data (projection active, rate limited, frozen, resets).
 
+pub mod interface;
 pub mod least_squares;
 pub mod projection;
 pub mod rate_limit;
@@ -19,6 +20,7 @@ pub mod regression;
 pub(crate) mod serde_matrix;
 pub mod trajectory;
 
+pub use interface::{ControlDiagnostics, ControlOutput, Controller, Measurement};
 pub use least_squares::{EstimatorDiagnostics, LeastSquares, LeastSquaresSettings};
 pub use projection::{ParamBox, ProjectedRate, project};
 pub use rate_limit::{SaturatedRate, saturate_rate};
