@@ -12,6 +12,7 @@
 //! Everything on the control step is allocation-free and cannot fail; it reports its health as
 //! data (projection active, rate limited, frozen, resets).
 
+pub mod diarc;
 pub mod interface;
 pub mod least_squares;
 pub mod projection;

@@ -1,0 +1,74 @@
+//! Step 1 of the backstepping design, (13)-(18): the desired load force `PLd`, written once over
+//! a generic scalar so its total time derivative comes exactly from one dual-number pass.
+//!
+//! `z1 = q - qd`, `qr' = qd' - k1 z1`, `z2 = q' - qr'`, `qr'' = qd'' - k1 (q' - qd')`;
+//! `J^T PLd = M^ qr'' + C^ qr' + G^ - theta2^ - dc - K2 z2 - Ks2 z2` with `M^ = Mc + ML theta1^`
+//! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`.
+
+use nalgebra::{Vector3, Vector4};
+
+use super::gains::DiarcGains;
+use crate::arm::{ArmModel, PayloadSplit, payload_split};
+use crate::hydraulics::{CylinderGeometry, moment_arms};
+use crate::scalar::Scalar;
+
+/// The arguments `PLd` depends on (each may carry a derivative part).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StepOneInputs<T: Scalar> {
+    /// Joint angles (rad).
+    pub q: Vector3<T>,
+    /// Joint rates (rad/s).
+    pub q_dot: Vector3<T>,
+    /// Parameter estimate `[mL (kg), Tn (N m)]`.
+    pub theta: Vector4<T>,
+    /// Fast compensation torque (N m).
+    pub dc: Vector3<T>,
+    /// `qd`, `qd'`, `qd''` (rad, rad/s, rad/s^2).
+    pub qd: Vector3<T>,
+    pub qd_dot: Vector3<T>,
+    pub qd_ddot: Vector3<T>,
+}
+
+/// What step 1 computes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct StepOne<T: Scalar> {
+    pub z1: Vector3<T>,
+    pub z2: Vector3<T>,
+    /// `PLd` (N).
+    pub pld: Vector3<T>,
+    /// Its robust part `PLds = -Ks2 z2 / J` (N).
+    pub pld_robust: Vector3<T>,
+    /// Moment arms `J` (m/rad).
+    pub moment_arm: Vector3<T>,
+    /// The model at `(q, q')`.
+    pub split: PayloadSplit<T>,
+}
+
+/// Smallest moment arm magnitude the inversion divides by (m/rad): far below the default
+/// arm's 0.115 m, it only keeps a wild measurement from dividing by zero.
+const MIN_MOMENT_ARM: f64 = 1e-3;
+
+/// Evaluate step 1, (13)-(15) with the robust term of (18).
+pub(crate) fn step_one<T: Scalar>(arm: &ArmModel, geometry: &[CylinderGeometry; 3], gains: &DiarcGains, x: &StepOneInputs<T>) -> StepOne<T> {
+    let k1 = Vector3::from(gains.k1).map(T::c);
+    let z1 = x.q - x.qd;
+    let qr_dot = x.qd_dot - k1.component_mul(&z1);
+    let qr_ddot = x.qd_ddot - k1.component_mul(&(x.q_dot - x.qd_dot));
+    let z2 = x.q_dot - qr_dot;
+    let split = payload_split(arm, &x.q, &x.q_dot);
+    let m = split.mass_matrix(x.theta[0]);
+    let c = split.coriolis_matrix(x.theta[0]);
+    let g = split.gravity(x.theta[0]);
+    let tn = Vector3::new(x.theta[1], x.theta[2], x.theta[3]);
+    let k2 = Vector3::from(gains.k2).map(T::c);
+    let ks2 = Vector3::from(gains.ks2).map(T::c);
+    let model_torque = m * qr_ddot + c * qr_dot + g - tn - x.dc - k2.component_mul(&z2);
+    let robust_torque = -ks2.component_mul(&z2);
+    let j = moment_arms(geometry, &x.q).map(|v| {
+        let floor = T::c(MIN_MOMENT_ARM);
+        if v.abs() < floor { if v < T::zero() { -floor } else { floor } } else { v }
+    });
+    let pld_robust = robust_torque.component_div(&j);
+    let pld = (model_torque + robust_torque).component_div(&j);
+    StepOne { z1, z2, pld, pld_robust, moment_arm: j, split }
+}

@@ -1,0 +1,63 @@
+//! Gains of the DIARC law and its robust terms, as scenario data.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{ModelError, check_positive, check_range};
+
+/// Feedback gains of the backstepping law (13)-(33) and the robust terms (18), (32).
+///
+/// Defaults: the paper's `k1`, `K2`, `K3`; robust gains from `default-model.md` (the paper gives
+/// only `eps2 = 1e4`, `eps3 = 1e5`). Robust terms used: `J^T PLds = -Ks2 z2` satisfies (18) when
+/// `Ks2 >= h2^2 / (4 eps2)`; `I^ be QLds = -ks3 I^ z3` satisfies (32)(ii) for any `ks3 >= 0`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DiarcGains {
+    /// `k1` (1/s): `z2 = z1' + k1 z1`.
+    pub k1: [f64; 3],
+    /// `K2` (N m s/rad): the `-K2 z2` term of (14).
+    pub k2: [f64; 3],
+    /// `K3` (1/s): the `-Ic K3 z3` term of (29).
+    pub k3: [f64; 3],
+    /// `Ks2` (N m s/rad): the linear robust term of step 1, `J^T PLds = -Ks2 z2`.
+    pub ks2: [f64; 3],
+    /// `ks3` (1/s): the robust term of step 2, `QLds = -ks3 z3 / be`.
+    pub ks3: f64,
+    /// Fast dynamic compensation of Yao's DIARC (the "direct" part): `dc' = gamma z2` clipped to
+    /// `|dc| <= dc_max`, entering (14) as an extra torque estimate. `gamma` in N m s/rad... per
+    /// second (N m/(rad)); 0 turns it off (the default).
+    pub fast_compensation_gain: f64,
+    /// Bound on the fast compensation torque (N m).
+    pub fast_compensation_max: f64,
+}
+
+impl Default for DiarcGains {
+    fn default() -> Self {
+        Self {
+            k1: [350.0, 400.0, 350.0],
+            k2: [250.0, 450.0, 320.0],
+            k3: [350.0, 400.0, 220.0],
+            ks2: [2.7, 53.7, 13.2],
+            ks3: 10.0,
+            fast_compensation_gain: 0.0,
+            fast_compensation_max: 20.0,
+        }
+    }
+}
+
+impl DiarcGains {
+    /// Check every gain; errors name `path.field[i]`.
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        for (name, v) in [("k1", &self.k1), ("k2", &self.k2), ("k3", &self.k3)] {
+            for (i, x) in v.iter().enumerate() {
+                check_positive(&format!("{path}.{name}[{i}]"), *x)?;
+            }
+        }
+        for (i, x) in self.ks2.iter().enumerate() {
+            check_range(&format!("{path}.ks2[{i}]"), *x, 0.0, 1e9)?;
+        }
+        check_range(&format!("{path}.ks3"), self.ks3, 0.0, 1e9)?;
+        check_range(&format!("{path}.fast_compensation_gain"), self.fast_compensation_gain, 0.0, 1e9)?;
+        check_range(&format!("{path}.fast_compensation_max"), self.fast_compensation_max, 0.0, 1e6)?;
+        Ok(())
+    }
+}

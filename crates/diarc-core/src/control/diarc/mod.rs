@@ -1,0 +1,212 @@
+//! The integrated direct/indirect adaptive robust controller (DIARC) of Mohanty & Yao,
+//! equations (13)-(37): backstepping through the desired load force `PLd` (step 1) and the
+//! desired load flow `QLd` (step 2), inverted through the valve flow map (33), with `theta^` from
+//! the filtered-regression least-squares estimator (35)-(37).
+//!
+//! The total derivative `PLd'` is split as in (27): its calculable part is one forward-mode
+//! dual-number pass through the generic `PLd(q, q', theta^, dc, t)` along
+//! `(q', q''^, theta^', dc', 1)`, with `q''^ = M^^-1 (J^T PL - C^ q' - G^ + theta2^ + dc)`; scaled by
+//! `I^ = |M^|` this is exactly `(I PLd')c` of (27), since `adjM^ = I^ M^^-1`.
+//!
+//! The same law with other adaptations gives the baselines: `Adaptation::Fixed` is the
+//! deterministic robust controller, `Adaptation::Gradient` the direct ARC.
+
+mod adaptation;
+mod desired_force;
+mod flow_command;
+mod gains;
+
+pub use adaptation::GradientSettings;
+pub use gains::DiarcGains;
+
+pub(crate) use adaptation::Adaptation;
+
+use nalgebra::{Matrix3x4, Vector3, Vector4};
+use num_dual::Dual64;
+
+use self::adaptation::AdaptationReport;
+use self::desired_force::{StepOneInputs, step_one};
+use self::flow_command::{StepTwoInputs, step_two};
+use super::interface::{ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output, reference_is_finite};
+use super::regression::RegressionInputs;
+use super::trajectory::Reference;
+use crate::arm::{ArmModel, determinant, payload_split};
+use crate::hydraulics::{CylinderGeometry, HydraulicParams, extensions};
+use crate::{JointVector, ParamVector};
+
+/// The DIARC law (and, by its adaptation, the robust and direct-ARC baselines).
+#[derive(Debug, Clone)]
+pub struct DiarcController {
+    arm: ArmModel,
+    hydraulics: HydraulicParams,
+    geometry: [CylinderGeometry; 3],
+    gains: DiarcGains,
+    sample_time: f64,
+    adaptation: Adaptation,
+    initial_adaptation: Adaptation,
+    /// Fast dynamic compensation torque `dc` (N m) and its last rate (N m/s).
+    dc: JointVector,
+    dc_rate: JointVector,
+}
+
+fn dual3(x: &Vector3<f64>, dx: &Vector3<f64>) -> Vector3<Dual64> {
+    Vector3::from_fn(|i, _| Dual64::new(x[i], dx[i]))
+}
+
+impl DiarcController {
+    /// Build the law on the controller's model of the arm and hydraulics (which may differ from
+    /// the true plant's), sampled every `sample_time` (s).
+    pub(crate) fn new(arm: ArmModel, hydraulics: HydraulicParams, gains: DiarcGains, adaptation: Adaptation, sample_time: f64) -> Self {
+        let geometry = hydraulics.geometry();
+        Self {
+            arm,
+            hydraulics,
+            geometry,
+            gains,
+            sample_time,
+            initial_adaptation: adaptation.clone(),
+            adaptation,
+            dc: JointVector::zeros(),
+            dc_rate: JointVector::zeros(),
+        }
+    }
+
+    /// The current parameter estimate `[mL (kg), Tn (N m)]`.
+    pub fn theta_hat(&self) -> ParamVector {
+        self.adaptation.estimate().0
+    }
+
+    /// The controller's gains.
+    pub fn gains(&self) -> &DiarcGains {
+        &self.gains
+    }
+
+    fn control(&mut self, m: &Measurement, r: &Reference) -> ControlOutput {
+        let h = &self.hydraulics;
+        let dt = self.sample_time;
+        let pl = JointVector::from_fn(|i, _| h.cylinders[i].area_cap * m.p_cap[i] - h.cylinders[i].area_rod * m.p_rod[i]);
+
+        // The model at the measurement, for the estimator and for q''^.
+        let split = payload_split(&self.arm, &m.q, &m.q_dot);
+        let j = crate::hydraulics::moment_arms(&self.geometry, &m.q);
+        let joint_torque = j.component_mul(&pl);
+        let regression = RegressionInputs {
+            mc: split.mc,
+            ml: split.ml,
+            mc_dot: split.cc + split.cc.transpose(),
+            ml_dot: split.cl + split.cl.transpose(),
+            cc_qdot: split.cc * m.q_dot,
+            cl_qdot: split.cl * m.q_dot,
+            gc: split.gc,
+            gl: split.gl,
+            joint_torque,
+            q_dot: m.q_dot,
+        };
+        let mut report: AdaptationReport = self.adaptation.update_indirect(&regression, dt);
+        let (theta, theta_rate) = self.adaptation.estimate();
+        let tn = Vector3::new(theta[1], theta[2], theta[3]);
+
+        // q''^ from the estimated model (no acceleration measurement).
+        let m_hat = split.mass_matrix(theta[0]);
+        let accel_torque = joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0]) + tn + self.dc;
+        let q_ddot_hat = m_hat.cholesky().map(|c| c.solve(&accel_torque)).unwrap_or_else(JointVector::zeros);
+
+        // Step 1 and its total derivative in one dual pass.
+        let x = StepOneInputs {
+            q: dual3(&m.q, &m.q_dot),
+            q_dot: dual3(&m.q_dot, &q_ddot_hat),
+            theta: Vector4::from_fn(|i, _| Dual64::new(theta[i], theta_rate[i])),
+            dc: dual3(&self.dc, &self.dc_rate),
+            qd: dual3(&r.qd, &r.qd_dot),
+            qd_dot: dual3(&r.qd_dot, &r.qd_ddot),
+            qd_ddot: dual3(&r.qd_ddot, &r.qd_dddot),
+        };
+        let s1 = step_one(&self.arm, &self.geometry, &self.gains, &x);
+        let pld = s1.pld.map(|d| d.re);
+        let z2 = s1.z2.map(|d| d.re);
+        // I^ and I^' = dI/dq q' at fixed theta^ (q carries q' as its derivative part).
+        let det_dual = determinant(&(s1.split.mc + s1.split.ml * Dual64::from(theta[0])));
+        let det_links = determinant(&split.mc);
+        let z3 = pl - pld;
+        let s2 = step_two(
+            h,
+            &self.gains,
+            &StepTwoInputs {
+                q_dot: m.q_dot,
+                p_cap: m.p_cap,
+                p_rod: m.p_rod,
+                extension: extensions(&self.geometry, &m.q),
+                moment_arm: j,
+                z2,
+                z3,
+                ipld_dot_calc: s1.pld.map(|d| d.eps) * det_dual.re,
+                det: det_dual.re,
+                det_rate: det_dual.eps,
+                det_links,
+            },
+        );
+
+        // Direct parts: the gradient law's tau = phi2^T z2, phi2 = [-(ML qr'' + CL qr' + GL), I3],
+        // and the fast dynamic compensation dc' = gamma z2 (bounded).
+        let k1 = Vector3::from(self.gains.k1);
+        let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
+        let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
+        let mut phi2 = Matrix3x4::zeros();
+        phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
+        phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
+        self.adaptation.update_direct(&(phi2.transpose() * z2), dt, &mut report);
+        if self.gains.fast_compensation_gain > 0.0 {
+            let bound = self.gains.fast_compensation_max;
+            let next = (self.dc + z2 * (self.gains.fast_compensation_gain * dt)).map(|v| v.clamp(-bound, bound));
+            self.dc_rate = (next - self.dc) / dt;
+            self.dc = next;
+        }
+
+        ControlOutput {
+            command: s2.command,
+            diagnostics: ControlDiagnostics {
+                z1: s1.z1.map(|d| d.re),
+                z2,
+                z3,
+                pld,
+                pld_robust: s1.pld_robust.map(|d| d.re),
+                qld: s2.qld,
+                qld_robust: s2.qld_robust,
+                command_unsaturated: s2.command_unsaturated,
+                theta_hat: theta,
+                theta_hat_rate: theta_rate,
+                gamma_min_eigenvalue: report.gamma_min_eigenvalue,
+                gamma_max_eigenvalue: report.gamma_max_eigenvalue,
+                resets: report.resets,
+                saturated: s2.saturated,
+                projection_active: report.projection_active,
+                rate_limited: report.rate_limited,
+                non_finite_input: false,
+            },
+        }
+    }
+}
+
+impl Controller for DiarcController {
+    fn step(&mut self, measurement: &Measurement, reference: &Reference, _t: f64) -> ControlOutput {
+        if !measurement.is_finite() || !reference_is_finite(reference) {
+            return non_finite_output();
+        }
+        let out = self.control(measurement, reference);
+        if out.command.iter().all(|u| u.is_finite()) {
+            out
+        } else {
+            // A finite but extreme measurement can still overflow the law: close the valves.
+            let mut safe = out;
+            safe.command = JointVector::zeros();
+            safe.diagnostics.non_finite_input = true;
+            safe
+        }
+    }
+
+    fn reset(&mut self) {
+        self.adaptation = self.initial_adaptation.clone();
+        self.dc = JointVector::zeros();
+        self.dc_rate = JointVector::zeros();
+    }
+}
