@@ -1,0 +1,129 @@
+//! Array conversion at the Python boundary: joint vectors in (any float/int array-like of shape
+//! `(3,)`), float64 C-contiguous arrays out, built directly without Python-list round-trips.
+
+use nalgebra::{Matrix3, Vector3};
+use numpy::prelude::*;
+use numpy::{AllowTypeChange, IxDyn, PyArray, PyArray1, PyArray2, PyArrayLikeDyn};
+use pyo3::exceptions::PyTypeError;
+use pyo3::prelude::*;
+use pyo3::types::{PyList, PyTuple};
+
+use crate::errors::shape_error;
+
+/// Read argument `name` as a joint vector of shape `(3,)`.
+///
+/// Fast paths for a float64 ndarray and for a list/tuple of three numbers; anything else
+/// NumPy can convert to float64 (int arrays, float32, nested sequences) goes through
+/// `numpy.asarray`-like conversion. A wrong shape raises `ValueError` naming the argument, an
+/// unconvertible object `TypeError`.
+pub(crate) fn vec3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
+    if let Ok(array) = obj.cast::<PyArray1<f64>>() {
+        let array = array.try_readonly()?;
+        let view = array.as_array();
+        return match view.len() {
+            3 => Ok(Vector3::new(view[0], view[1], view[2])),
+            n => Err(shape_error(name, &[3], &[n])),
+        };
+    }
+    let listed = if let Ok(list) = obj.cast::<PyList>() {
+        three_floats(list.len(), |i| list.get_item(i))
+    } else if let Ok(tuple) = obj.cast::<PyTuple>() {
+        three_floats(tuple.len(), |i| tuple.get_item(i))
+    } else {
+        None
+    };
+    if let Some(v) = listed {
+        return Ok(v);
+    }
+    let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|e| {
+        let err = PyTypeError::new_err(format!(
+            "{name} must be an array-like of 3 numbers, got {}",
+            type_name(obj)
+        ));
+        err.set_cause(obj.py(), Some(e));
+        err
+    })?;
+    let view = array.as_array();
+    match view.shape() {
+        [3] => Ok(Vector3::new(view[[0]], view[[1]], view[[2]])),
+        shape => Err(shape_error(name, &[3], shape)),
+    }
+}
+
+/// The three items of a length-3 list or tuple as floats, or `None` (then NumPy decides).
+fn three_floats<'py>(
+    len: usize,
+    item: impl Fn(usize) -> PyResult<Bound<'py, PyAny>>,
+) -> Option<Vector3<f64>> {
+    if len != 3 {
+        return None;
+    }
+    let x = |i| item(i).and_then(|v| v.extract::<f64>()).ok();
+    Some(Vector3::new(x(0)?, x(1)?, x(2)?))
+}
+
+fn type_name(obj: &Bound<'_, PyAny>) -> String {
+    obj.get_type()
+        .qualname()
+        .map(|n| n.to_string())
+        .unwrap_or_else(|_| "an object".to_string())
+}
+
+/// A new C-contiguous float64 array of shape `dims` holding `data` in row-major order.
+fn new_array<'py, const N: usize>(
+    py: Python<'py>,
+    dims: &[usize],
+    data: &[f64; N],
+) -> Bound<'py, PyArray<f64, IxDyn>> {
+    debug_assert_eq!(dims.iter().product::<usize>(), N);
+    // SAFETY: the array is freshly created, C-contiguous, of exactly N float64 elements and not
+    // yet visible to Python, so writing all N elements through its data pointer initialises it
+    // and aliases nothing.
+    unsafe {
+        let array = PyArray::<f64, IxDyn>::new(py, dims, false);
+        std::ptr::copy_nonoverlapping(data.as_ptr(), array.data(), N);
+        array
+    }
+}
+
+/// A joint vector as a float64 array of shape `(3,)`.
+pub(crate) fn vec3_to_py<'py>(py: Python<'py>, v: &Vector3<f64>) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v.as_slice())
+}
+
+/// A fixed-size vector as a float64 array of shape `(N,)`.
+pub(crate) fn array1_to_py<'py, const N: usize>(
+    py: Python<'py>,
+    v: &[f64; N],
+) -> Bound<'py, PyArray1<f64>> {
+    PyArray1::from_slice(py, v)
+}
+
+/// Row-major copy of a 3x3 matrix (nalgebra stores columns).
+fn row_major(m: &Matrix3<f64>) -> [f64; 9] {
+    std::array::from_fn(|k| m[(k / 3, k % 3)])
+}
+
+/// A 3x3 matrix as a C-contiguous float64 array of shape `(3, 3)`.
+pub(crate) fn mat3_to_py<'py>(py: Python<'py>, m: &Matrix3<f64>) -> Bound<'py, PyArray2<f64>> {
+    let array = new_array(py, &[3, 3], &row_major(m));
+    array
+        .cast_into::<PyArray2<f64>>()
+        .expect("a (3, 3) array is two-dimensional")
+}
+
+/// Three 3x3 matrices stacked as a C-contiguous float64 array of shape `(3, 3, 3)`:
+/// `out[k]` is `ms[k]`.
+pub(crate) fn mat3_stack_to_py<'py>(
+    py: Python<'py>,
+    ms: [&Matrix3<f64>; 3],
+) -> Bound<'py, numpy::PyArray3<f64>> {
+    let rows = ms.map(row_major);
+    let data: [f64; 27] = std::array::from_fn(|k| rows[k / 9][k % 9]);
+    new_array(py, &[3, 3, 3], &data)
+        .cast_into::<numpy::PyArray3<f64>>()
+        .expect("a (3, 3, 3) array is three-dimensional")
+}
+
+// Conversions need NumPy's C API, which the embedded interpreter of `cargo test` may lack:
+// they are tested from Python (tests/python/test_conversions.py).
