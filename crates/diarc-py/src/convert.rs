@@ -3,7 +3,10 @@
 
 use nalgebra::{Matrix3, Vector3};
 use numpy::prelude::*;
-use numpy::{AllowTypeChange, IxDyn, PyArray, PyArray1, PyArray2, PyArrayLikeDyn};
+use numpy::{
+    AllowTypeChange, IxDyn, PyArray, PyArray1, PyArray2, PyArrayLikeDyn, PyUntypedArray,
+    get_array_module,
+};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
@@ -12,10 +15,10 @@ use crate::errors::shape_error;
 
 /// Read argument `name` as a joint vector of shape `(3,)`.
 ///
-/// Fast paths for a float64 ndarray and for a list/tuple of three numbers; anything else
-/// NumPy can convert to float64 (int arrays, float32, nested sequences) goes through
-/// `numpy.asarray`-like conversion. A wrong shape raises `ValueError` naming the argument, an
-/// unconvertible object `TypeError`.
+/// Fast paths for a float64 ndarray and for a list/tuple of three numbers; anything else goes
+/// through `numpy.asarray` and must be a bool, int or float array (int arrays, float32,
+/// big-endian, nested sequences). A wrong shape raises `ValueError` naming the argument, a
+/// non-numeric object `TypeError`.
 pub(crate) fn vec3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
     if let Ok(array) = obj.cast::<PyArray1<f64>>() {
         let array = array.try_readonly()?;
@@ -35,19 +38,39 @@ pub(crate) fn vec3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>>
     if let Some(v) = listed {
         return Ok(v);
     }
-    let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = obj.extract().map_err(|e| {
+    from_numpy(obj, name)
+}
+
+/// The general (slow) path: `numpy.asarray(obj)`, which must be a numeric (bool, int or float)
+/// array of shape `(3,)`. Objects NumPy would turn into NaN (`None`) or truncate (complex) are
+/// refused with `TypeError`.
+fn from_numpy(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
+    let py = obj.py();
+    let not_numbers = |cause: Option<PyErr>| {
         let err = PyTypeError::new_err(format!(
             "{name} must be an array-like of 3 numbers, got {}",
             type_name(obj)
         ));
-        err.set_cause(obj.py(), Some(e));
+        err.set_cause(py, cause);
         err
-    })?;
-    let view = array.as_array();
-    match view.shape() {
-        [3] => Ok(Vector3::new(view[[0]], view[[1]], view[[2]])),
-        shape => Err(shape_error(name, &[3], shape)),
+    };
+    if obj.is_none() {
+        return Err(not_numbers(None));
     }
+    let array = get_array_module(py)?
+        .getattr("asarray")?
+        .call1((obj,))
+        .map_err(|e| not_numbers(Some(e)))?;
+    let array = array.cast_into::<PyUntypedArray>()?;
+    if !matches!(array.dtype().kind(), b'b' | b'i' | b'u' | b'f') {
+        return Err(not_numbers(None));
+    }
+    if array.shape() != [3] {
+        return Err(shape_error(name, &[3], array.shape()));
+    }
+    let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = array.extract()?;
+    let view = array.as_array();
+    Ok(Vector3::new(view[[0]], view[[1]], view[[2]]))
 }
 
 /// The three items of a length-3 list or tuple as floats, or `None` (then NumPy decides).
