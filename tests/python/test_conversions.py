@@ -68,6 +68,13 @@ def test_integer_arrays_are_accepted(model, dtype):
     )
 
 
+def test_numpy_scalars_in_lists_are_accepted(model):
+    items = [np.float64(0.0), np.int64(1), np.float32(-1.0)]
+    np.testing.assert_array_equal(
+        diarc.gravity_torque(model, items), diarc.gravity_torque(model, [0.0, 1.0, -1.0])
+    )
+
+
 def test_python_ints_are_accepted(model):
     np.testing.assert_array_equal(
         diarc.gravity_torque(model, [0, 1, -1], payload_mass=20),
@@ -126,6 +133,7 @@ def test_matrices_are_row_major(model):
         (np.zeros((3, 3)), "(3, 3)"),
         (1.0, "()"),
         ([], "(0,)"),
+        ([np.array([1.0]), np.array([2.0]), np.array([3.0])], "(3, 1)"),
     ],
 )
 @pytest.mark.parametrize("name", sorted(CALLS))

@@ -9,7 +9,7 @@ use numpy::{
 };
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyList, PyTuple};
+use pyo3::types::{PyFloat, PyInt, PyList, PyTuple};
 
 use crate::errors::shape_error;
 
@@ -73,7 +73,9 @@ fn from_numpy(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
     Ok(Vector3::new(view[[0]], view[[1]], view[[2]]))
 }
 
-/// The three items of a length-3 list or tuple as floats, or `None` (then NumPy decides).
+/// The three items of a length-3 list or tuple, if all are Python floats or ints (NumPy float64
+/// scalars included); otherwise `None` and NumPy decides (so `[[1], [2], [3]]` or a list of
+/// 1-element arrays is reported as shape `(3, 1)`, not read as floats).
 fn three_floats<'py>(
     len: usize,
     item: impl Fn(usize) -> PyResult<Bound<'py, PyAny>>,
@@ -81,7 +83,14 @@ fn three_floats<'py>(
     if len != 3 {
         return None;
     }
-    let x = |i| item(i).and_then(|v| v.extract::<f64>()).ok();
+    let x = |i| {
+        let v = item(i).ok()?;
+        if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
+            v.extract::<f64>().ok()
+        } else {
+            None
+        }
+    };
     Some(Vector3::new(x(0)?, x(1)?, x(2)?))
 }
 

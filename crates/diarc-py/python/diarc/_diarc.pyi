@@ -43,8 +43,7 @@ class Model:
     """A validated 3-DOF arm (swing, boom, stick) with a payload frame, loaded from URDF.
 
     Immutable and safe to share between threads; equal to another model with the same data
-    (unhashable). Build it with
-    :meth:`default`, :meth:`from_urdf` or :meth:`from_urdf_file`.
+    (unhashable). Build it with :meth:`default`, :meth:`from_urdf` or :meth:`from_urdf_file`.
     """
 
     @staticmethod
