@@ -24,7 +24,9 @@ pub struct Measurement {
 impl Measurement {
     /// Whether every entry is finite.
     pub fn is_finite(&self) -> bool {
-        [self.q, self.q_dot, self.p_cap, self.p_rod].iter().all(|v| v.iter().all(|x| x.is_finite()))
+        [self.q, self.q_dot, self.p_cap, self.p_rod]
+            .iter()
+            .all(|v| v.iter().all(|x| x.is_finite()))
     }
 }
 
@@ -88,11 +90,16 @@ pub trait Controller {
 pub(crate) fn non_finite_output() -> ControlOutput {
     ControlOutput {
         command: JointVector::zeros(),
-        diagnostics: ControlDiagnostics { non_finite_input: true, ..Default::default() },
+        diagnostics: ControlDiagnostics {
+            non_finite_input: true,
+            ..Default::default()
+        },
     }
 }
 
 /// Whether a reference is finite.
 pub(crate) fn reference_is_finite(r: &Reference) -> bool {
-    [r.qd, r.qd_dot, r.qd_ddot, r.qd_dddot].iter().all(|v| v.iter().all(|x| x.is_finite()))
+    [r.qd, r.qd_dot, r.qd_ddot, r.qd_dddot]
+        .iter()
+        .all(|v| v.iter().all(|x| x.is_finite()))
 }

@@ -21,7 +21,9 @@ pub struct GradientSettings {
 
 impl Default for GradientSettings {
     fn default() -> Self {
-        Self { gamma: [200.0, 2000.0, 2000.0, 2000.0] }
+        Self {
+            gamma: [200.0, 2000.0, 2000.0, 2000.0],
+        }
     }
 }
 
@@ -60,7 +62,10 @@ pub(crate) struct AdaptationReport {
 #[derive(Debug, Clone)]
 pub(crate) enum Adaptation {
     /// Indirect: filtered regression + least squares (35)-(37).
-    LeastSquares { regressor: FilteredRegressor, estimator: LeastSquares },
+    LeastSquares {
+        regressor: FilteredRegressor,
+        estimator: LeastSquares,
+    },
     /// Direct: gradient of the step-1 Lyapunov function.
     Gradient(GradientAdaptation),
     /// None: `theta^` fixed at its initial value.
@@ -82,7 +87,9 @@ impl Adaptation {
     /// Current estimate and its rate.
     pub fn estimate(&self) -> (ParamVector, ParamVector) {
         match self {
-            Self::LeastSquares { estimator, .. } => (estimator.theta_hat(), estimator.theta_hat_rate()),
+            Self::LeastSquares { estimator, .. } => {
+                (estimator.theta_hat(), estimator.theta_hat_rate())
+            }
             Self::Gradient(g) => (g.theta, g.rate),
             Self::Fixed { theta } => (*theta, ParamVector::zeros()),
         }
@@ -91,7 +98,10 @@ impl Adaptation {
     /// The indirect update, run before the control law at every sample.
     pub fn update_indirect(&mut self, inputs: &RegressionInputs, dt: f64) -> AdaptationReport {
         match self {
-            Self::LeastSquares { regressor, estimator } => {
+            Self::LeastSquares {
+                regressor,
+                estimator,
+            } => {
                 let (y, psi) = regressor.update(inputs, dt);
                 let d = estimator.update(&y, &psi, dt);
                 AdaptationReport {
@@ -104,7 +114,11 @@ impl Adaptation {
             }
             Self::Gradient(g) => {
                 let e = g.gamma.diagonal();
-                AdaptationReport { gamma_min_eigenvalue: e.min(), gamma_max_eigenvalue: e.max(), ..Default::default() }
+                AdaptationReport {
+                    gamma_min_eigenvalue: e.min(),
+                    gamma_max_eigenvalue: e.max(),
+                    ..Default::default()
+                }
             }
             Self::Fixed { .. } => AdaptationReport::default(),
         }

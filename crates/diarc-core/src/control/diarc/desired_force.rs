@@ -49,7 +49,12 @@ pub(crate) struct StepOne<T: Scalar> {
 const MIN_MOMENT_ARM: f64 = 1e-3;
 
 /// Evaluate step 1, (13)-(15) with the robust term of (18).
-pub(crate) fn step_one<T: Scalar>(arm: &ArmModel, geometry: &[CylinderGeometry; 3], gains: &DiarcGains, x: &StepOneInputs<T>) -> StepOne<T> {
+pub(crate) fn step_one<T: Scalar>(
+    arm: &ArmModel,
+    geometry: &[CylinderGeometry; 3],
+    gains: &DiarcGains,
+    x: &StepOneInputs<T>,
+) -> StepOne<T> {
     let k1 = Vector3::from(gains.k1).map(T::c);
     let z1 = x.q - x.qd;
     let qr_dot = x.qd_dot - k1.component_mul(&z1);
@@ -66,9 +71,20 @@ pub(crate) fn step_one<T: Scalar>(arm: &ArmModel, geometry: &[CylinderGeometry; 
     let robust_torque = -ks2.component_mul(&z2);
     let j = moment_arms(geometry, &x.q).map(|v| {
         let floor = T::c(MIN_MOMENT_ARM);
-        if v.abs() < floor { if v < T::zero() { -floor } else { floor } } else { v }
+        if v.abs() < floor {
+            if v < T::zero() { -floor } else { floor }
+        } else {
+            v
+        }
     });
     let pld_robust = robust_torque.component_div(&j);
     let pld = (model_torque + robust_torque).component_div(&j);
-    StepOne { z1, z2, pld, pld_robust, moment_arm: j, split }
+    StepOne {
+        z1,
+        z2,
+        pld,
+        pld_robust,
+        moment_arm: j,
+        split,
+    }
 }

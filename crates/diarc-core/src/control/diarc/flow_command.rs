@@ -52,7 +52,9 @@ pub(crate) fn step_two(h: &HydraulicParams, gains: &DiarcGains, x: &StepTwoInput
         let c = &h.cylinders[i];
         let (v1, v2) = chamber_volumes(c, x.extension[i], h.numerics.min_chamber_volume);
         let compressibility = c.area_cap * c.area_cap / v1 + c.area_rod * c.area_rod / v2;
-        let bracket = -x.moment_arm[i] * x.z2[i] + x.ipld_dot_calc[i] - 0.5 * x.det_rate * x.z3[i] - x.det_links * gains.k3[i] * x.z3[i];
+        let bracket = -x.moment_arm[i] * x.z2[i] + x.ipld_dot_calc[i]
+            - 0.5 * x.det_rate * x.z3[i]
+            - x.det_links * gains.k3[i] * x.z3[i];
         let qlda = compressibility * x.moment_arm[i] * x.q_dot[i] + bracket / (x.det * be);
         let qlds = -gains.ks3 * x.z3[i] / be;
         let qld = qlda + qlds;

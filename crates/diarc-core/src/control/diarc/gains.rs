@@ -56,8 +56,18 @@ impl DiarcGains {
             check_range(&format!("{path}.ks2[{i}]"), *x, 0.0, 1e9)?;
         }
         check_range(&format!("{path}.ks3"), self.ks3, 0.0, 1e9)?;
-        check_range(&format!("{path}.fast_compensation_gain"), self.fast_compensation_gain, 0.0, 1e9)?;
-        check_range(&format!("{path}.fast_compensation_max"), self.fast_compensation_max, 0.0, 1e6)?;
+        check_range(
+            &format!("{path}.fast_compensation_gain"),
+            self.fast_compensation_gain,
+            0.0,
+            1e9,
+        )?;
+        check_range(
+            &format!("{path}.fast_compensation_max"),
+            self.fast_compensation_max,
+            0.0,
+            1e6,
+        )?;
         Ok(())
     }
 }

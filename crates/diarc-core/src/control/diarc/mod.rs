@@ -27,7 +27,10 @@ use num_dual::Dual64;
 use self::adaptation::AdaptationReport;
 use self::desired_force::{StepOneInputs, step_one};
 use self::flow_command::{StepTwoInputs, step_two};
-use super::interface::{ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output, reference_is_finite};
+use super::interface::{
+    ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
+    reference_is_finite,
+};
 use super::regression::RegressionInputs;
 use super::trajectory::Reference;
 use crate::arm::{ArmModel, determinant, payload_split};
@@ -56,7 +59,13 @@ fn dual3(x: &Vector3<f64>, dx: &Vector3<f64>) -> Vector3<Dual64> {
 impl DiarcController {
     /// Build the law on the controller's model of the arm and hydraulics (which may differ from
     /// the true plant's), sampled every `sample_time` (s).
-    pub(crate) fn new(arm: ArmModel, hydraulics: HydraulicParams, gains: DiarcGains, adaptation: Adaptation, sample_time: f64) -> Self {
+    pub(crate) fn new(
+        arm: ArmModel,
+        hydraulics: HydraulicParams,
+        gains: DiarcGains,
+        adaptation: Adaptation,
+        sample_time: f64,
+    ) -> Self {
         let geometry = hydraulics.geometry();
         Self {
             arm,
@@ -84,7 +93,9 @@ impl DiarcController {
     fn control(&mut self, m: &Measurement, r: &Reference) -> ControlOutput {
         let h = &self.hydraulics;
         let dt = self.sample_time;
-        let pl = JointVector::from_fn(|i, _| h.cylinders[i].area_cap * m.p_cap[i] - h.cylinders[i].area_rod * m.p_rod[i]);
+        let pl = JointVector::from_fn(|i, _| {
+            h.cylinders[i].area_cap * m.p_cap[i] - h.cylinders[i].area_rod * m.p_rod[i]
+        });
 
         // The model at the measurement, for the estimator and for q''^.
         let split = payload_split(&self.arm, &m.q, &m.q_dot);
@@ -108,8 +119,14 @@ impl DiarcController {
 
         // q''^ from the estimated model (no acceleration measurement).
         let m_hat = split.mass_matrix(theta[0]);
-        let accel_torque = joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0]) + tn + self.dc;
-        let q_ddot_hat = m_hat.cholesky().map(|c| c.solve(&accel_torque)).unwrap_or_else(JointVector::zeros);
+        let accel_torque =
+            joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
+                + tn
+                + self.dc;
+        let q_ddot_hat = m_hat
+            .cholesky()
+            .map(|c| c.solve(&accel_torque))
+            .unwrap_or_else(JointVector::zeros);
 
         // Step 1 and its total derivative in one dual pass.
         let x = StepOneInputs {
@@ -154,10 +171,12 @@ impl DiarcController {
         let mut phi2 = Matrix3x4::zeros();
         phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
         phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
-        self.adaptation.update_direct(&(phi2.transpose() * z2), dt, &mut report);
+        self.adaptation
+            .update_direct(&(phi2.transpose() * z2), dt, &mut report);
         if self.gains.fast_compensation_gain > 0.0 {
             let bound = self.gains.fast_compensation_max;
-            let next = (self.dc + z2 * (self.gains.fast_compensation_gain * dt)).map(|v| v.clamp(-bound, bound));
+            let next = (self.dc + z2 * (self.gains.fast_compensation_gain * dt))
+                .map(|v| v.clamp(-bound, bound));
             self.dc_rate = (next - self.dc) / dt;
             self.dc = next;
         }
