@@ -15,19 +15,24 @@
 pub mod diarc;
 pub mod interface;
 pub mod least_squares;
+pub mod pid;
 pub mod projection;
 pub mod rate_limit;
 pub mod regression;
 pub(crate) mod serde_matrix;
+pub mod settings;
 pub mod trajectory;
 
+pub use diarc::{DiarcController, DiarcGains, GradientSettings};
 pub use interface::{ControlDiagnostics, ControlOutput, Controller, Measurement};
 pub use least_squares::{EstimatorDiagnostics, LeastSquares, LeastSquaresSettings};
+pub use pid::{PidController, PidGains};
 pub use projection::{ParamBox, ProjectedRate, project};
 pub use rate_limit::{SaturatedRate, saturate_rate};
 pub use regression::{
     FilterHold, FilteredRegressor, RegressionInputs, RegressionSettings, Regressor,
 };
+pub use settings::{AnyController, ControllerKind, ControllerSettings};
 pub use trajectory::{
     PulseTrain, Quintic, Reference, SampledTrajectory, Sinusoid, SplineBoundary, Trajectory,
 };

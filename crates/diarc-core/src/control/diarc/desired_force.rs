@@ -38,8 +38,6 @@ pub(crate) struct StepOne<T: Scalar> {
     pub pld: Vector3<T>,
     /// Its robust part `PLds = -Ks2 z2 / J` (N).
     pub pld_robust: Vector3<T>,
-    /// Moment arms `J` (m/rad).
-    pub moment_arm: Vector3<T>,
     /// The model at `(q, q')`.
     pub split: PayloadSplit<T>,
 }
@@ -84,7 +82,6 @@ pub(crate) fn step_one<T: Scalar>(
         z2,
         pld,
         pld_robust,
-        moment_arm: j,
         split,
     }
 }

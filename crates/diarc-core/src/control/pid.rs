@@ -1,0 +1,116 @@
+//! The industrial baseline: an independent PID per joint on the valve command,
+//! `u = Kp e + Ki int(e) + Kd e' + Kff qd'`, `e = qd - q` (rad), with anti-windup by
+//! conditional integration (the integrator holds while the command saturates outward).
+
+use serde::{Deserialize, Serialize};
+
+use super::interface::{
+    ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
+    reference_is_finite,
+};
+use super::trajectory::Reference;
+use crate::JointVector;
+use crate::error::{ModelError, check_range};
+
+/// PID gains per joint.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PidGains {
+    /// Proportional gain (V/rad).
+    pub kp: [f64; 3],
+    /// Integral gain (V/(rad s)).
+    pub ki: [f64; 3],
+    /// Derivative gain (V s/rad).
+    pub kd: [f64; 3],
+    /// Velocity feedforward (V s/rad): about the inverse of the valve-to-joint-rate gain.
+    pub kff: [f64; 3],
+}
+
+impl Default for PidGains {
+    fn default() -> Self {
+        Self {
+            kp: [60.0, 80.0, 60.0],
+            ki: [300.0, 400.0, 300.0],
+            kd: [0.0; 3],
+            kff: [5.0, 5.0, 5.0],
+        }
+    }
+}
+
+impl PidGains {
+    /// Check the gains (finite, non-negative); errors name `path.field[i]`.
+    pub fn validate(&self, path: &str) -> Result<(), ModelError> {
+        for (name, v) in [
+            ("kp", &self.kp),
+            ("ki", &self.ki),
+            ("kd", &self.kd),
+            ("kff", &self.kff),
+        ] {
+            for (i, x) in v.iter().enumerate() {
+                check_range(&format!("{path}.{name}[{i}]"), *x, 0.0, 1e9)?;
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The per-joint PID controller.
+#[derive(Debug, Clone)]
+pub struct PidController {
+    gains: PidGains,
+    sample_time: f64,
+    u_max: f64,
+    integral: JointVector,
+}
+
+impl PidController {
+    /// A PID sampled every `sample_time` (s), saturating at `u_max` (V).
+    pub fn new(gains: PidGains, sample_time: f64, u_max: f64) -> Self {
+        Self {
+            gains,
+            sample_time,
+            u_max,
+            integral: JointVector::zeros(),
+        }
+    }
+}
+
+impl Controller for PidController {
+    fn step(&mut self, m: &Measurement, r: &Reference, _t: f64) -> ControlOutput {
+        if !m.is_finite() || !reference_is_finite(r) {
+            return non_finite_output();
+        }
+        let g = &self.gains;
+        let e = r.qd - m.q;
+        let e_dot = r.qd_dot - m.q_dot;
+        let mut raw = JointVector::zeros();
+        let mut command = JointVector::zeros();
+        let mut saturated = false;
+        for i in 0..3 {
+            let without_i = g.kp[i] * e[i] + g.kd[i] * e_dot[i] + g.kff[i] * r.qd_dot[i];
+            let trial = self.integral[i] + e[i] * self.sample_time;
+            let u = without_i + g.ki[i] * trial;
+            // Conditional integration: do not integrate further into saturation.
+            if u.abs() < self.u_max || u.signum() != e[i].signum() {
+                self.integral[i] = trial;
+            }
+            raw[i] = without_i + g.ki[i] * self.integral[i];
+            command[i] = raw[i].clamp(-self.u_max, self.u_max);
+            saturated |= raw[i].abs() >= self.u_max;
+        }
+        ControlOutput {
+            command,
+            diagnostics: ControlDiagnostics {
+                z1: -e,
+                z2: -e_dot,
+                command_unsaturated: raw,
+                saturated,
+                ..Default::default()
+            },
+        }
+    }
+
+    fn reset(&mut self) {
+        self.integral = JointVector::zeros();
+    }
+}

@@ -1,0 +1,156 @@
+//! Controller choice and settings, as one serde section of a scenario (`[controller]`), and the
+//! factory that builds any controller behind the same [`Controller`] interface.
+
+use serde::{Deserialize, Serialize};
+
+use super::diarc::{Adaptation, DiarcController, DiarcGains, GradientSettings};
+use super::interface::{ControlOutput, Controller, Measurement};
+use super::least_squares::{LeastSquares, LeastSquaresSettings};
+use super::pid::{PidController, PidGains};
+use super::regression::{FilteredRegressor, RegressionSettings};
+use super::trajectory::Reference;
+use crate::arm::ArmModel;
+use crate::error::{ModelError, check_range};
+use crate::hydraulics::HydraulicParams;
+
+/// Which controller runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum ControllerKind {
+    /// The paper's DIARC: backstepping ARC law with least-squares `theta^` (35)-(37).
+    #[default]
+    Diarc,
+    /// Direct ARC: the same law with gradient adaptation `theta^' = Proj(sat(Gamma phi2^T z2))`.
+    DirectArc,
+    /// Deterministic robust control: the same law with `theta^` fixed at `estimator.theta0`.
+    Robust,
+    /// A per-joint PID on the valve command, the industrial default.
+    Pid,
+}
+
+/// Everything that defines a controller (its model of the plant is passed separately).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ControllerSettings {
+    /// Which controller.
+    pub kind: ControllerKind,
+    /// Sample period (s): 1 ms by default (1 kHz, inferred from the paper's Fig. 2(f)).
+    pub sample_time: f64,
+    /// Gains of the backstepping law (diarc, direct_arc, robust).
+    pub gains: DiarcGains,
+    /// Least-squares estimator (diarc); its `theta0`, `bounds`, `scale` and `rate_limit` also
+    /// serve the gradient law and the fixed estimate of the robust controller.
+    pub estimator: LeastSquaresSettings,
+    /// Filtered regression (diarc).
+    pub regression: RegressionSettings,
+    /// Gradient adaptation gains (direct_arc).
+    pub gradient: GradientSettings,
+    /// PID gains (pid).
+    pub pid: PidGains,
+}
+
+impl Default for ControllerSettings {
+    fn default() -> Self {
+        Self {
+            kind: ControllerKind::Diarc,
+            sample_time: 1e-3,
+            gains: DiarcGains::default(),
+            estimator: LeastSquaresSettings::default(),
+            regression: RegressionSettings::default(),
+            gradient: GradientSettings::default(),
+            pid: PidGains::default(),
+        }
+    }
+}
+
+impl ControllerSettings {
+    /// Check every setting; errors name `controller.<field>`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        check_range("controller.sample_time", self.sample_time, 1e-5, 0.1)?;
+        self.gains.validate("controller.gains")?;
+        self.estimator.validate()?;
+        self.regression.validate()?;
+        self.gradient.validate("controller.gradient")?;
+        self.pid.validate("controller.pid")
+    }
+
+    /// Build the controller on its model of the arm and hydraulics.
+    pub fn build(
+        &self,
+        arm: &ArmModel,
+        hydraulics: &HydraulicParams,
+    ) -> Result<AnyController, ModelError> {
+        self.validate()?;
+        hydraulics.validate()?;
+        let diarc = |adaptation| {
+            DiarcController::new(
+                arm.clone(),
+                hydraulics.clone(),
+                self.gains.clone(),
+                adaptation,
+                self.sample_time,
+            )
+        };
+        Ok(match self.kind {
+            ControllerKind::Diarc => AnyController::Diarc(diarc(Adaptation::LeastSquares {
+                regressor: FilteredRegressor::new(self.regression.clone())?,
+                estimator: LeastSquares::new(self.estimator.clone())?,
+            })),
+            ControllerKind::DirectArc => AnyController::DirectArc(diarc(Adaptation::gradient(
+                &self.gradient,
+                &self.estimator,
+            ))),
+            ControllerKind::Robust => AnyController::Robust(diarc(Adaptation::Fixed {
+                theta: self.estimator.theta0,
+            })),
+            ControllerKind::Pid => AnyController::Pid(PidController::new(
+                self.pid.clone(),
+                self.sample_time,
+                hydraulics.input_saturation,
+            )),
+        })
+    }
+}
+
+/// Any of the controllers, by value (no boxing: the step stays allocation-free).
+#[derive(Debug, Clone)]
+pub enum AnyController {
+    /// The paper's DIARC.
+    Diarc(DiarcController),
+    /// Direct ARC (gradient adaptation).
+    DirectArc(DiarcController),
+    /// Deterministic robust control (no adaptation).
+    Robust(DiarcController),
+    /// Per-joint PID.
+    Pid(PidController),
+}
+
+impl AnyController {
+    /// Which kind this is.
+    pub fn kind(&self) -> ControllerKind {
+        match self {
+            Self::Diarc(_) => ControllerKind::Diarc,
+            Self::DirectArc(_) => ControllerKind::DirectArc,
+            Self::Robust(_) => ControllerKind::Robust,
+            Self::Pid(_) => ControllerKind::Pid,
+        }
+    }
+}
+
+impl Controller for AnyController {
+    fn step(&mut self, measurement: &Measurement, reference: &Reference, t: f64) -> ControlOutput {
+        match self {
+            Self::Diarc(c) | Self::DirectArc(c) | Self::Robust(c) => {
+                c.step(measurement, reference, t)
+            }
+            Self::Pid(c) => c.step(measurement, reference, t),
+        }
+    }
+
+    fn reset(&mut self) {
+        match self {
+            Self::Diarc(c) | Self::DirectArc(c) | Self::Robust(c) => c.reset(),
+            Self::Pid(c) => c.reset(),
+        }
+    }
+}
