@@ -20,6 +20,17 @@ fn main() {
         "direct_arc" => ControllerKind::DirectArc,
         _ => ControllerKind::Diarc,
     };
+    if let Ok(g) = std::env::var("GAMMA") {
+        let v: Vec<f64> = g.split(',').map(|x| x.parse().unwrap()).collect();
+        settings.gradient.gamma = [v[0], v[1], v[2], v[3]];
+    }
+    if let Ok(g) = std::env::var("PID") {
+        let v: Vec<f64> = g.split(',').map(|x| x.parse().unwrap()).collect();
+        settings.pid.kp = [v[0]; 3];
+        settings.pid.ki = [v[1]; 3];
+        settings.pid.kd = [v[2]; 3];
+        settings.pid.kff = [v[3]; 3];
+    }
     let mut ctrl = settings.build(&plant.arm, &plant.hydraulics).unwrap();
     let traj = Trajectory::default();
     let dist = JointVector::repeat(30.0);

@@ -1,6 +1,8 @@
 //! The industrial baseline: an independent PID per joint on the valve command,
 //! `u = Kp e + Ki int(e) + Kd e' + Kff qd'`, `e = qd - q` (rad), with anti-windup by
-//! conditional integration (the integrator holds while the command saturates outward).
+//! conditional integration (the integrator holds while the command saturates outward). The
+//! command of each joint is multiplied by the sign of its moment arm `dxL/dq`, so a positive
+//! error always drives the joint forward (the default stick cylinder extends as `q3` falls).
 
 use serde::{Deserialize, Serialize};
 
@@ -26,11 +28,13 @@ pub struct PidGains {
     pub kff: [f64; 3],
 }
 
+/// Defaults tuned on paper-constant: higher `kp`/`ki` excite the lowest hydraulic mode
+/// (about 20 rad/s) into a saturated limit cycle.
 impl Default for PidGains {
     fn default() -> Self {
         Self {
-            kp: [60.0, 80.0, 60.0],
-            ki: [300.0, 400.0, 300.0],
+            kp: [40.0; 3],
+            ki: [200.0; 3],
             kd: [0.0; 3],
             kff: [5.0, 5.0, 5.0],
         }
@@ -60,16 +64,19 @@ pub struct PidController {
     gains: PidGains,
     sample_time: f64,
     u_max: f64,
+    direction: JointVector,
     integral: JointVector,
 }
 
 impl PidController {
-    /// A PID sampled every `sample_time` (s), saturating at `u_max` (V).
-    pub fn new(gains: PidGains, sample_time: f64, u_max: f64) -> Self {
+    /// A PID sampled every `sample_time` (s), saturating at `u_max` (V); `direction[i]` is the
+    /// sign (+1 or -1) of joint i's moment arm.
+    pub fn new(gains: PidGains, sample_time: f64, u_max: f64, direction: JointVector) -> Self {
         Self {
             gains,
             sample_time,
             u_max,
+            direction,
             integral: JointVector::zeros(),
         }
     }
@@ -81,13 +88,14 @@ impl Controller for PidController {
             return non_finite_output();
         }
         let g = &self.gains;
-        let e = r.qd - m.q;
-        let e_dot = r.qd_dot - m.q_dot;
+        let e = (r.qd - m.q).component_mul(&self.direction);
+        let e_dot = (r.qd_dot - m.q_dot).component_mul(&self.direction);
         let mut raw = JointVector::zeros();
         let mut command = JointVector::zeros();
         let mut saturated = false;
         for i in 0..3 {
-            let without_i = g.kp[i] * e[i] + g.kd[i] * e_dot[i] + g.kff[i] * r.qd_dot[i];
+            let without_i =
+                g.kp[i] * e[i] + g.kd[i] * e_dot[i] + g.kff[i] * r.qd_dot[i] * self.direction[i];
             let trial = self.integral[i] + e[i] * self.sample_time;
             let u = without_i + g.ki[i] * trial;
             // Conditional integration: do not integrate further into saturation.

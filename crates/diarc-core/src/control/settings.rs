@@ -103,11 +103,19 @@ impl ControllerSettings {
             ControllerKind::Robust => AnyController::Robust(diarc(Adaptation::Fixed {
                 theta: self.estimator.theta0,
             })),
-            ControllerKind::Pid => AnyController::Pid(PidController::new(
-                self.pid.clone(),
-                self.sample_time,
-                hydraulics.input_saturation,
-            )),
+            ControllerKind::Pid => {
+                // The sign of each moment arm (constant over the joint range of a sane design).
+                let direction = crate::JointVector::from_fn(|i, _| {
+                    let mid = 0.5 * (arm.joints[i].lower + arm.joints[i].upper);
+                    hydraulics.cylinders[i].geometry.moment_arm(mid).signum()
+                });
+                AnyController::Pid(PidController::new(
+                    self.pid.clone(),
+                    self.sample_time,
+                    hydraulics.input_saturation,
+                    direction,
+                ))
+            }
         })
     }
 }

@@ -229,3 +229,6 @@ impl Controller for DiarcController {
         self.dc_rate = JointVector::zeros();
     }
 }
+
+#[cfg(test)]
+mod tests;
