@@ -38,13 +38,12 @@ fn control_step(c: &mut Criterion) {
         (ControllerKind::Robust, "robust"),
         (ControllerKind::Pid, "pid"),
     ] {
-        let (ctrl, _, x, r, t) = warmed_up(kind);
+        let (mut ctrl, _, x, r, t) = warmed_up(kind);
         let s = PlantState::from_vector(&x);
         let m = Measurement { q: s.q, q_dot: s.q_dot, p_cap: s.p_cap, p_rod: s.p_rod };
-        g.bench_function(name, |b| {
-            // Clone outside the timing: each iteration steps a fresh copy of the same state.
-            b.iter_batched_ref(|| ctrl.clone(), |c| c.step(black_box(&m), black_box(&r), t), criterion::BatchSize::SmallInput)
-        });
+        // The same controller steps again and again on one measurement: its estimator and
+        // filters keep updating, as on a machine holding still.
+        g.bench_function(name, |b| b.iter(|| ctrl.step(black_box(&m), black_box(&r), t)));
     }
     g.finish();
 
