@@ -5,7 +5,10 @@
 use std::hint::black_box;
 
 use ::diarc::core::JointVector;
-use ::diarc::core::control::{AnyController, Controller, ControllerKind, ControllerSettings, Measurement, Reference, Trajectory};
+use ::diarc::core::control::{
+    AnyController, Controller, ControllerKind, ControllerSettings, Measurement, Reference,
+    Trajectory,
+};
 use ::diarc::core::plant::{Plant, PlantState, PlantVector};
 use ::diarc::sim::integrator::rk4_step;
 use criterion::{Criterion, criterion_group, criterion_main};
@@ -13,18 +16,36 @@ use criterion::{Criterion, criterion_group, criterion_main};
 /// Run `kind` on the default plant for 2 s; return the controller, state and reference there.
 fn warmed_up(kind: ControllerKind) -> (AnyController, Plant, PlantVector, Reference, f64) {
     let plant = Plant::default_arm();
-    let mut ctrl = ControllerSettings { kind, ..Default::default() }.build(&plant.arm, &plant.hydraulics).unwrap();
+    let mut ctrl = ControllerSettings {
+        kind,
+        ..Default::default()
+    }
+    .build(&plant.arm, &plant.hydraulics)
+    .unwrap();
     let traj = Trajectory::default();
     let dist = JointVector::repeat(30.0);
-    let mut x = plant.equilibrium_state(&traj.reference(0.0).qd, &dist, 1e6).unwrap().to_vector();
+    let mut x = plant
+        .equilibrium_state(&traj.reference(0.0).qd, &dist, 1e6)
+        .unwrap()
+        .to_vector();
     let mut t = 0.0;
     for k in 0..2000 {
         t = k as f64 * 1e-3;
         let s = PlantState::from_vector(&x);
-        let m = Measurement { q: s.q, q_dot: s.q_dot, p_cap: s.p_cap, p_rod: s.p_rod };
+        let m = Measurement {
+            q: s.q,
+            q_dot: s.q_dot,
+            p_cap: s.p_cap,
+            p_rod: s.p_rod,
+        };
         let out = ctrl.step(&m, &traj.reference(t), t);
         for j in 0..10 {
-            x = rk4_step(|tt, xx| plant.derivative(tt, xx, &out.command, &dist), t + j as f64 * 1e-4, &x, 1e-4);
+            x = rk4_step(
+                |tt, xx| plant.derivative(tt, xx, &out.command, &dist),
+                t + j as f64 * 1e-4,
+                &x,
+                1e-4,
+            );
         }
     }
     (ctrl, plant, x, traj.reference(t), t)
@@ -40,22 +61,36 @@ fn control_step(c: &mut Criterion) {
     ] {
         let (mut ctrl, _, x, r, t) = warmed_up(kind);
         let s = PlantState::from_vector(&x);
-        let m = Measurement { q: s.q, q_dot: s.q_dot, p_cap: s.p_cap, p_rod: s.p_rod };
+        let m = Measurement {
+            q: s.q,
+            q_dot: s.q_dot,
+            p_cap: s.p_cap,
+            p_rod: s.p_rod,
+        };
         // The same controller steps again and again on one measurement: its estimator and
         // filters keep updating, as on a machine holding still.
-        g.bench_function(name, |b| b.iter(|| ctrl.step(black_box(&m), black_box(&r), t)));
+        g.bench_function(name, |b| {
+            b.iter(|| ctrl.step(black_box(&m), black_box(&r), t))
+        });
     }
     g.finish();
 
     let (_, plant, x, _, _) = warmed_up(ControllerKind::Diarc);
     let u = JointVector::new(0.3, -0.2, 0.1);
     let dist = JointVector::repeat(30.0);
-    c.bench_function("plant/derivative", |b| b.iter(|| plant.derivative(0.0, black_box(&x), black_box(&u), black_box(&dist))));
+    c.bench_function("plant/derivative", |b| {
+        b.iter(|| plant.derivative(0.0, black_box(&x), black_box(&u), black_box(&dist)))
+    });
     c.bench_function("plant/rk4_control_period (10 sub-steps)", |b| {
         b.iter(|| {
             let mut y = *black_box(&x);
             for j in 0..10 {
-                y = rk4_step(|tt, xx| plant.derivative(tt, xx, &u, &dist), j as f64 * 1e-4, &y, 1e-4);
+                y = rk4_step(
+                    |tt, xx| plant.derivative(tt, xx, &u, &dist),
+                    j as f64 * 1e-4,
+                    &y,
+                    1e-4,
+                );
             }
             y
         })
