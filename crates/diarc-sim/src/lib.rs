@@ -2,7 +2,15 @@
 //!
 //! The closed-loop simulator of diarc: the plant of `diarc-core` integrated by fixed-step RK4
 //! with sub-steps inside each control period, the controller sampled with a zero-order hold,
-//! disturbance models, scenarios, metrics and MCAP logs.
+//! disturbance models, sensor noise, scenarios, metrics and the in-memory record.
+//!
+//! Data flows one way: [`Scenario`] (TOML/JSON) -> validated [`Simulation`] -> closed loop ->
+//! [`Record`] / [`Metrics`] (and any [`RunObserver`], e.g. a log writer).
 
 pub mod disturbance;
+pub mod error;
 pub mod integrator;
+pub mod scenario;
+
+pub use error::SimError;
+pub use scenario::Scenario;

@@ -1,0 +1,221 @@
+//! Scenario documents as trees: partial files merged over the defaults, `--set key.path=value`
+//! overrides, and deserialisation errors that name the dotted key path.
+//!
+//! Merge rule: tables merge key by key; any other value (arrays included) replaces. A table whose
+//! `kind` (a tagged enum: trajectory, disturbance, ...) differs from the base's replaces the
+//! base's table whole, so switching kinds does not inherit the old kind's fields.
+
+use toml::{Table, Value};
+
+use super::Scenario;
+use crate::error::SimError;
+
+impl Scenario {
+    /// Parse a TOML scenario over the defaults and validate it.
+    pub fn from_toml_str(text: &str) -> Result<Self, SimError> {
+        let user: Table = toml::from_str(text).map_err(|e| SimError::Parse {
+            message: format!("TOML: {}", e.message()),
+            location: location_of(text, e.span()),
+        })?;
+        Self::from_table_over_default(user)
+    }
+
+    /// Parse a JSON scenario over the defaults and validate it.
+    pub fn from_json_str(text: &str) -> Result<Self, SimError> {
+        let json: serde_json::Value = serde_json::from_str(text).map_err(|e| SimError::Parse {
+            message: format!("JSON: {e}"),
+            location: String::new(),
+        })?;
+        let user = Table::try_from(json).map_err(|e| SimError::Parse {
+            message: format!("JSON (as a scenario tree; null is not allowed): {e}"),
+            location: String::new(),
+        })?;
+        Self::from_table_over_default(user)
+    }
+
+    /// The complete scenario as TOML (every field, no comments).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).expect("a scenario always serialises to TOML")
+    }
+
+    /// The complete scenario as pretty JSON.
+    pub fn to_json_string(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scenario always serialises to JSON")
+    }
+
+    /// Set `path` (dotted keys, array indices as numbers: `disturbance.torque.1`) to `value`,
+    /// parsed as a TOML value (`1e-3`, `[1, 2, 3]`, `true`, `{ kind = "constant", ... }`; text that
+    /// is not a TOML value is taken as a string). Then re-check the whole scenario.
+    pub fn apply_override(&mut self, path: &str, value: &str) -> Result<(), SimError> {
+        self.apply_overrides([(path, value)])
+    }
+
+    /// Apply several overrides in order, then re-deserialise and validate once (so a `kind`
+    /// change followed by the new kind's fields is accepted).
+    pub fn apply_overrides<'a>(
+        &mut self,
+        overrides: impl IntoIterator<Item = (&'a str, &'a str)>,
+    ) -> Result<(), SimError> {
+        let mut tree = self.to_table();
+        for (path, value) in overrides {
+            set_path(&mut tree, path, parse_value(value))?;
+        }
+        *self = Self::from_table(tree)?;
+        Ok(())
+    }
+
+    fn to_table(&self) -> Table {
+        Table::try_from(self).expect("a scenario always serialises to a TOML table")
+    }
+
+    fn from_table_over_default(user: Table) -> Result<Self, SimError> {
+        let mut base = Scenario::default().to_table();
+        merge(&mut base, user);
+        Self::from_table(base)
+    }
+
+    /// Deserialise through TOML text so an error span maps to a dotted key path, then validate.
+    fn from_table(tree: Table) -> Result<Self, SimError> {
+        let text = toml::to_string(&tree).map_err(|e| SimError::Parse {
+            message: e.to_string(),
+            location: String::new(),
+        })?;
+        let s: Scenario = toml::from_str(&text).map_err(|e| SimError::Parse {
+            message: e.message().to_string(),
+            location: key_path_at(&text, e.span()),
+        })?;
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// A `--set` value: a TOML value, else the text as a string.
+fn parse_value(text: &str) -> Value {
+    toml::from_str::<Table>(&format!("v = {text}"))
+        .ok()
+        .and_then(|mut t| t.remove("v"))
+        .unwrap_or_else(|| Value::String(text.to_string()))
+}
+
+fn merge(base: &mut Table, user: Table) {
+    for (key, value) in user {
+        match (base.get_mut(&key), value) {
+            (Some(Value::Table(b)), Value::Table(u)) if same_kind(b, &u) => merge(b, u),
+            (_, v) => {
+                base.insert(key, v);
+            }
+        }
+    }
+}
+
+fn same_kind(base: &Table, user: &Table) -> bool {
+    match user.get("kind") {
+        Some(k) => base.get("kind") == Some(k),
+        None => true,
+    }
+}
+
+fn set_path(tree: &mut Table, path: &str, value: Value) -> Result<(), SimError> {
+    let keys: Vec<&str> = path.split('.').collect();
+    let result = if keys.iter().any(|k| k.trim().is_empty()) {
+        Err("empty key in the dotted path".to_string())
+    } else {
+        set_in_table(tree, &keys, value)
+    };
+    result.map_err(|message| SimError::Override {
+        path: path.to_string(),
+        message,
+    })
+}
+
+fn set_in_table(t: &mut Table, keys: &[&str], value: Value) -> Result<(), String> {
+    match keys {
+        [last] => {
+            // Switching a tagged enum's kind drops the old kind's fields.
+            if *last == "kind" && t.get("kind").is_some_and(|k| *k != value) {
+                t.clear();
+            }
+            t.insert(last.to_string(), value);
+            Ok(())
+        }
+        [key, rest @ ..] => {
+            let c = t
+                .entry(key.to_string())
+                .or_insert_with(|| Value::Table(Table::new()));
+            set_in_value(c, key, rest, value)
+        }
+        [] => Err("empty path".to_string()),
+    }
+}
+
+fn set_in_value(node: &mut Value, name: &str, keys: &[&str], value: Value) -> Result<(), String> {
+    match node {
+        Value::Table(t) => set_in_table(t, keys, value),
+        Value::Array(a) => {
+            let i: usize = keys[0]
+                .parse()
+                .map_err(|_| format!("`{name}` is an array: `{}` is not an index", keys[0]))?;
+            let n = a.len();
+            let slot = a
+                .get_mut(i)
+                .ok_or_else(|| format!("index {i} is past the end of `{name}` ({n} entries)"))?;
+            if keys.len() == 1 {
+                *slot = value;
+                Ok(())
+            } else {
+                set_in_value(slot, keys[0], &keys[1..], value)
+            }
+        }
+        _ => Err(format!("`{name}` is neither a table nor an array")),
+    }
+}
+
+/// "line L, column C" of a byte offset in a document.
+fn location_of(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    let Some(span) = span else {
+        return String::new();
+    };
+    let before = &text[..span.start.min(text.len())];
+    let line = before.matches('\n').count() + 1;
+    let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+    format!("line {line}, column {column}")
+}
+
+/// The dotted key path at a byte offset of a document written by `toml::to_string`: the
+/// nearest `[table]` header above plus the key of the line (if it is a `key = value` line).
+fn key_path_at(text: &str, span: Option<std::ops::Range<usize>>) -> String {
+    let Some(span) = span else {
+        return String::new();
+    };
+    let start = span.start.min(text.len());
+    let line_start = text[..start].rfind('\n').map_or(0, |i| i + 1);
+    let line = text[line_start..].lines().next().unwrap_or("").trim();
+    let header = text[..line_start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    let key = if line.starts_with('[') {
+        None
+    } else {
+        line.split('=')
+            .next()
+            .map(|k| k.trim().trim_matches('"').to_string())
+    };
+    let here = if line.starts_with('[') {
+        Some(
+            line.trim_matches(|c| c == '[' || c == ']')
+                .trim()
+                .to_string(),
+        )
+    } else {
+        header
+    };
+    match (here, key) {
+        (Some(h), Some(k)) if !k.is_empty() => format!("{h}.{k}"),
+        (Some(h), _) => h,
+        (None, Some(k)) => k,
+        (None, None) => String::new(),
+    }
+}
