@@ -14,3 +14,15 @@ pub mod scenario;
 
 pub use error::SimError;
 pub use scenario::Scenario;
+pub mod closed_loop;
+pub mod divergence;
+pub mod metrics;
+pub mod noise;
+pub mod outcome;
+pub mod record;
+pub mod testing;
+
+pub use closed_loop::Simulation;
+pub use metrics::{Metrics, Theorem1a};
+pub use outcome::{Outcome, RunResult};
+pub use record::{Record, RunObserver, Sample};

@@ -1,0 +1,262 @@
+//! Run metrics: tracking error per joint (max |z1|, max |z1| over the last second, RMS z1),
+//! valve input (max |u|, fraction of time saturated), parameter estimates against the truth
+//! (final values, the time each enters and stays within 5 %), and cost (steps, wall time,
+//! real-time factor). All over every control sample, from the true state.
+
+use diarc_core::{JointVector, ParamVector};
+use serde::{Deserialize, Serialize};
+
+/// Relative band around the truth an estimate must enter and stay in (5 %).
+pub const CONVERGENCE_BAND: f64 = 0.05;
+
+/// The Theorem 1A check (the tracking-error bound of the paper's Theorem 1A along the run).
+/// Computed by the DIARC controller side; not applicable to the baselines.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Theorem1a {
+    /// Largest value of the bound's left-hand side over the run.
+    pub observed: f64,
+    /// The bound.
+    pub bound: f64,
+    /// Whether `observed <= bound` held at every sample.
+    pub holds: bool,
+}
+
+/// The metrics of one run (serialised as the CLI's summary JSON). Units: rad, V, kg, N m, s.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Metrics {
+    /// Scenario name.
+    pub scenario: String,
+    /// Joint names (order of the per-joint arrays).
+    pub joint_names: [String; 3],
+    /// Max |z1| over the run, per joint (rad).
+    pub max_abs_z1: [f64; 3],
+    /// Max |z1| over the last second of the scenario's duration, per joint (rad).
+    pub max_abs_z1_last_second: [f64; 3],
+    /// RMS of z1 over the run, per joint (rad).
+    pub rms_z1: [f64; 3],
+    /// Max |u| applied, per joint (V).
+    pub max_abs_u: [f64; 3],
+    /// Fraction of control samples with the valve command at the saturation, per joint.
+    pub saturated_fraction: [f64; 3],
+    /// Fraction of control samples with any joint saturated (or the controller flagging it).
+    pub saturated_fraction_any: f64,
+    /// Final estimate `theta^ = [mL, Tn1, Tn2, Tn3]` (kg, N m).
+    pub theta_hat_final: [f64; 4],
+    /// Final true parameters (kg, N m).
+    pub theta_true_final: [f64; 4],
+    /// `(theta^ - theta) / |theta|` at the end (absolute error where the truth is 0).
+    pub theta_error_relative_final: [f64; 4],
+    /// Time (s) from which each estimate stays within 5 % of the truth to the end; `None` if
+    /// it is outside at the end (or never inside).
+    pub theta_within_5pct_since: [Option<f64>; 4],
+    /// The Theorem 1A bound check. `None`: not computed (always for controllers other than
+    /// DIARC; for DIARC until the controller side provides it).
+    pub theorem_1a: Option<Theorem1a>,
+    /// Control samples taken (controller steps).
+    pub control_steps: u64,
+    /// RK4 steps of the plant.
+    pub plant_steps: u64,
+    /// Simulated time reached (s).
+    pub simulated_time: f64,
+    /// Wall-clock time of the loop (s).
+    pub wall_time: f64,
+    /// Simulated over wall-clock time.
+    pub real_time_factor: f64,
+    /// Whether the run diverged (or was stopped by an observer).
+    pub diverged: bool,
+}
+
+/// Streaming accumulator of [`Metrics`]; `update` is allocation-free.
+#[derive(Debug, Clone)]
+pub(crate) struct MetricsAccumulator {
+    last_second_from: f64,
+    u_max: f64,
+    n: u64,
+    max_abs_z1: JointVector,
+    max_abs_z1_last: JointVector,
+    sum_sq_z1: JointVector,
+    max_abs_u: JointVector,
+    saturated: [u64; 3],
+    saturated_any: u64,
+    theta_hat: ParamVector,
+    theta_true: ParamVector,
+    inside_since: [Option<f64>; 4],
+}
+
+impl MetricsAccumulator {
+    /// For a run of `duration` s with valve limit `u_max` (V).
+    pub fn new(duration: f64, u_max: f64) -> Self {
+        Self {
+            last_second_from: duration - 1.0 - 1e-9,
+            u_max,
+            n: 0,
+            max_abs_z1: JointVector::zeros(),
+            max_abs_z1_last: JointVector::zeros(),
+            sum_sq_z1: JointVector::zeros(),
+            max_abs_u: JointVector::zeros(),
+            saturated: [0; 3],
+            saturated_any: 0,
+            theta_hat: ParamVector::zeros(),
+            theta_true: ParamVector::zeros(),
+            inside_since: [None; 4],
+        }
+    }
+
+    /// Add one control sample.
+    #[allow(clippy::too_many_arguments)]
+    pub fn update(
+        &mut self,
+        t: f64,
+        z1: &JointVector,
+        u: &JointVector,
+        saturated_flag: bool,
+        theta_hat: &ParamVector,
+        theta_true: &ParamVector,
+    ) {
+        self.n += 1;
+        let mut any = saturated_flag;
+        for i in 0..3 {
+            let e = z1[i].abs();
+            self.max_abs_z1[i] = self.max_abs_z1[i].max(e);
+            if t >= self.last_second_from {
+                self.max_abs_z1_last[i] = self.max_abs_z1_last[i].max(e);
+            }
+            self.sum_sq_z1[i] += z1[i] * z1[i];
+            self.max_abs_u[i] = self.max_abs_u[i].max(u[i].abs());
+            if u[i].abs() >= self.u_max {
+                self.saturated[i] += 1;
+                any = true;
+            }
+        }
+        self.saturated_any += u64::from(any);
+        for j in 0..4 {
+            let band = CONVERGENCE_BAND * theta_true[j].abs();
+            if (theta_hat[j] - theta_true[j]).abs() <= band {
+                self.inside_since[j].get_or_insert(t);
+            } else {
+                self.inside_since[j] = None;
+            }
+        }
+        self.theta_hat = *theta_hat;
+        self.theta_true = *theta_true;
+    }
+
+    /// The metrics, given the cost figures and whether the run diverged.
+    pub fn finish(
+        &self,
+        scenario: &str,
+        joint_names: &[String; 3],
+        cost: (u64, f64, f64),
+        diverged: bool,
+    ) -> Metrics {
+        let (plant_steps, simulated_time, wall_time) = cost;
+        let n = self.n.max(1) as f64;
+        let rel = ParamVector::from_fn(|j, _| {
+            let d = self.theta_hat[j] - self.theta_true[j];
+            if self.theta_true[j] == 0.0 {
+                d
+            } else {
+                d / self.theta_true[j].abs()
+            }
+        });
+        Metrics {
+            scenario: scenario.to_string(),
+            joint_names: joint_names.clone(),
+            max_abs_z1: self.max_abs_z1.into(),
+            max_abs_z1_last_second: self.max_abs_z1_last.into(),
+            rms_z1: self.sum_sq_z1.map(|s| (s / n).sqrt()).into(),
+            max_abs_u: self.max_abs_u.into(),
+            saturated_fraction: self.saturated.map(|c| c as f64 / n),
+            saturated_fraction_any: self.saturated_any as f64 / n,
+            theta_hat_final: self.theta_hat.into(),
+            theta_true_final: self.theta_true.into(),
+            theta_error_relative_final: rel.into(),
+            theta_within_5pct_since: self.inside_since,
+            theorem_1a: None,
+            control_steps: self.n,
+            plant_steps,
+            simulated_time,
+            wall_time,
+            real_time_factor: if wall_time > 0.0 {
+                simulated_time / wall_time
+            } else {
+                f64::INFINITY
+            },
+            diverged,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn convergence_time_is_when_the_estimate_enters_and_stays_in_the_band() {
+        let mut m = MetricsAccumulator::new(3.0, 10.0);
+        let truth = ParamVector::new(20.0, 30.0, 30.0, 0.0);
+        let z = JointVector::zeros();
+        // mass: outside, inside at 1, out at 2, back in at 2.5; torque 1 always inside;
+        // torque 2 leaves at the end; torque 3 (truth 0) only exact counts.
+        for (t, m_hat, t2) in [
+            (0.0, 10.0, 30.0),
+            (1.0, 19.5, 30.0),
+            (2.0, 25.0, 30.0),
+            (2.5, 20.5, 30.0),
+            (3.0, 20.2, 40.0),
+        ] {
+            let hat = ParamVector::new(m_hat, 31.0, t2, 0.0);
+            m.update(
+                t,
+                &z,
+                &JointVector::new(10.0, 0.0, -3.0),
+                false,
+                &hat,
+                &truth,
+            );
+        }
+        let out = m.finish(
+            "x",
+            &["a".into(), "b".into(), "c".into()],
+            (10, 3.0, 0.1),
+            false,
+        );
+        assert_eq!(
+            out.theta_within_5pct_since,
+            [Some(2.5), Some(0.0), None, Some(0.0)]
+        );
+        assert_eq!(out.saturated_fraction, [1.0, 0.0, 0.0]);
+        assert_eq!(out.max_abs_u, [10.0, 0.0, 3.0]);
+        assert!((out.theta_error_relative_final[0] - 0.01).abs() < 1e-12);
+        assert!((out.real_time_factor - 30.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn error_statistics_cover_the_run_and_the_last_second() {
+        let mut m = MetricsAccumulator::new(2.0, 10.0);
+        let p = ParamVector::zeros();
+        for k in 0..=20 {
+            let t = k as f64 * 0.1;
+            let e = if t < 1.0 { 0.2 } else { 0.1 };
+            m.update(
+                t,
+                &JointVector::new(e, -e, 0.0),
+                &JointVector::zeros(),
+                false,
+                &p,
+                &p,
+            );
+        }
+        let out = m.finish(
+            "x",
+            &["a".into(), "b".into(), "c".into()],
+            (0, 2.0, 1.0),
+            false,
+        );
+        assert_eq!(out.max_abs_z1, [0.2, 0.2, 0.0]);
+        assert_eq!(out.max_abs_z1_last_second, [0.1, 0.1, 0.0]);
+        let rms = ((10.0 * 0.04 + 11.0 * 0.01) / 21.0_f64).sqrt();
+        assert!((out.rms_z1[0] - rms).abs() < 1e-12);
+        assert_eq!(out.control_steps, 21);
+    }
+}

@@ -1,0 +1,113 @@
+//! The in-memory record of a run: one [`Sample`] per logged control sample, time-major,
+//! preallocated for the whole run so recording never reallocates, and the observer interface
+//! through which loggers receive the same samples as they are produced.
+
+use diarc_core::control::ControlDiagnostics;
+use diarc_core::{JointVector, ParamVector};
+
+use crate::error::SimError;
+use crate::metrics::Metrics;
+use crate::outcome::Outcome;
+use crate::scenario::Scenario;
+
+/// One logged control sample. Plant quantities are the true ones (not the noisy measurement
+/// the controller saw); `diagnostics` is what the controller reported.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sample {
+    /// Time (s).
+    pub t: f64,
+    /// True joint angles `q` (rad).
+    pub q: JointVector,
+    /// True joint rates `q'` (rad/s).
+    pub q_dot: JointVector,
+    /// Desired joint angles `qd` (rad).
+    pub qd: JointVector,
+    /// True tracking error `z1 = q - qd` (rad).
+    pub z1: JointVector,
+    /// True cap-chamber pressures `P1` (Pa).
+    pub p_cap: JointVector,
+    /// True rod-chamber pressures `P2` (Pa).
+    pub p_rod: JointVector,
+    /// Valve command `u` applied over the next control period (V).
+    pub u: JointVector,
+    /// Disturbance torque `T` applied over the next control period (N m).
+    pub disturbance: JointVector,
+    /// True parameters `theta = [mL (kg), Tn (N m)]` (payload mass now, nominal disturbance).
+    pub theta_true: ParamVector,
+    /// The controller's internal signals at this sample.
+    pub diagnostics: ControlDiagnostics,
+}
+
+/// Receives a run as it goes (e.g. a log writer streaming to disk).
+///
+/// `on_sample` is called at every logged sample (after decimation); an error stops the run,
+/// which then finishes normally with what was recorded (and `on_finish` is still called).
+pub trait RunObserver {
+    /// Before the first sample.
+    fn on_start(&mut self, _scenario: &Scenario) {}
+    /// At each logged sample.
+    fn on_sample(&mut self, _sample: &Sample) -> Result<(), SimError> {
+        Ok(())
+    }
+    /// After the last sample, completed or not.
+    fn on_finish(&mut self, _outcome: &Outcome, _metrics: &Metrics) {}
+}
+
+/// The observer that does nothing.
+impl RunObserver for () {}
+
+/// The time series of a run (time-major: `samples()[k]` is the k-th logged sample).
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Record {
+    samples: Vec<Sample>,
+}
+
+impl Record {
+    /// An empty record with room for `capacity` samples.
+    pub fn with_capacity(capacity: usize) -> Self {
+        Self {
+            samples: Vec::with_capacity(capacity),
+        }
+    }
+
+    /// Append a sample (no reallocation while within the preallocated capacity).
+    #[inline]
+    pub fn push(&mut self, sample: Sample) {
+        self.samples.push(sample);
+    }
+
+    /// The samples in time order.
+    pub fn samples(&self) -> &[Sample] {
+        &self.samples
+    }
+
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.samples.len()
+    }
+
+    /// Whether nothing was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.samples.is_empty()
+    }
+
+    /// The last sample, if any.
+    pub fn last(&self) -> Option<&Sample> {
+        self.samples.last()
+    }
+
+    /// Sample times (s).
+    pub fn times(&self) -> Vec<f64> {
+        self.samples.iter().map(|s| s.t).collect()
+    }
+
+    /// One joint-vector signal as a `(T, 3)` row-major series, e.g. `record.joint_series(|s| s.z1)`.
+    pub fn joint_series(&self, signal: impl Fn(&Sample) -> JointVector) -> Vec<[f64; 3]> {
+        self.samples.iter().map(|s| signal(s).into()).collect()
+    }
+
+    /// One parameter-vector signal as a `(T, 4)` series, e.g. `|s| s.diagnostics.theta_hat`.
+    pub fn param_series(&self, signal: impl Fn(&Sample) -> ParamVector) -> Vec<[f64; 4]> {
+        self.samples.iter().map(|s| signal(s).into()).collect()
+    }
+}

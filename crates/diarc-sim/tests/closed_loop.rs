@@ -1,0 +1,294 @@
+//! The closed loop against simple controllers: equilibrium, step-size convergence, divergence,
+//! determinism, payload change, observers and decimation.
+
+use diarc_core::JointVector;
+use diarc_core::control::{ControlOutput, Controller, Measurement, Reference};
+use diarc_sim::testing::{ClosedValve, ValvePd};
+use diarc_sim::{Outcome, Record, RunObserver, Sample, Scenario, SimError, Simulation};
+
+fn scenario(overrides: &[(&str, &str)]) -> Scenario {
+    let mut s = Scenario::default();
+    s.apply_overrides(overrides.iter().copied()).unwrap();
+    s
+}
+
+/// A gentle PD: stiffer proportional gains excite the lightly damped oil-column modes until a
+/// chamber cavitates (the swing at kp = 20 V/rad after 3.5 s), which the simulator reports.
+fn pd(sim: &Simulation) -> ValvePd {
+    ValvePd::for_plant(sim.plant(), &sim.scenario().initial_q(), 10.0, 0.0, 5.0)
+}
+
+#[test]
+fn closed_valves_at_equilibrium_stay_put() {
+    let sim = Simulation::new(scenario(&[("duration", "1.0")])).unwrap();
+    let r = sim.run(&mut ClosedValve);
+    assert_eq!(r.outcome, Outcome::Completed);
+    assert_eq!(r.record.len(), 1001);
+    let (first, last) = (r.record.samples()[0], *r.record.last().unwrap());
+    assert_eq!(last.t, 1.0);
+    assert!(
+        (last.q - first.q).amax() < 1e-9,
+        "{:?} -> {:?}",
+        first.q,
+        last.q
+    );
+    assert!(last.q_dot.amax() < 1e-8);
+    assert!((last.p_cap - first.p_cap).amax() < 1.0 && (last.p_rod - first.p_rod).amax() < 1.0);
+    assert_eq!(r.metrics.plant_steps, 10_000);
+    assert_eq!(r.metrics.control_steps, 1001);
+    assert!(!r.metrics.diverged);
+}
+
+fn max_difference(a: &Record, b: &Record) -> f64 {
+    assert_eq!(a.len(), b.len());
+    a.samples()
+        .iter()
+        .zip(b.samples())
+        .map(|(x, y)| {
+            assert_eq!(x.t.to_bits(), y.t.to_bits());
+            (x.q - y.q).amax()
+        })
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn halving_the_plant_step_barely_changes_the_trajectory() {
+    let run = |h: &str| {
+        let sim =
+            Simulation::new(scenario(&[("duration", "2.0"), ("numerics.plant_step", h)])).unwrap();
+        let r = sim.run(&mut pd(&sim));
+        assert_eq!(r.outcome, Outcome::Completed);
+        assert!(
+            r.metrics.max_abs_z1.iter().all(|e| *e < 0.05),
+            "{:?}",
+            r.metrics.max_abs_z1
+        );
+        r.record
+    };
+    let (coarse, fine) = (run("1e-4"), run("5e-5"));
+    let d = max_difference(&coarse, &fine);
+    assert!(d < 1e-7, "halving the plant step moved q by {d:e} rad");
+}
+
+#[test]
+fn numerical_blow_up_is_detected_and_the_record_up_to_it_is_kept() {
+    // A stiff oil column (bulk modulus x3700) integrated with one RK4 step per period.
+    let sim = Simulation::new(scenario(&[
+        ("hydraulics.bulk_modulus", "1.0e12"),
+        ("numerics.plant_step", "1e-3"),
+        ("duration", "2.0"),
+    ]))
+    .unwrap();
+    let r = sim.run(&mut pd(&sim));
+    let Outcome::Diverged {
+        time,
+        quantity,
+        value,
+    } = &r.outcome
+    else {
+        panic!("expected divergence, got {:?}", r.outcome);
+    };
+    assert!(*time > 0.0 && *time < 2.0);
+    assert!(r.metrics.diverged && r.metrics.simulated_time == *time);
+    assert!(!r.record.is_empty());
+    let last = r.record.last().unwrap();
+    assert!(
+        last.t < *time && *time - last.t <= 1e-3 + 1e-12,
+        "{} vs {time}",
+        last.t
+    );
+    assert!(
+        r.record
+            .samples()
+            .iter()
+            .all(|s| s.q.iter().all(|v| v.is_finite()))
+    );
+    let msg = r.outcome.to_result().unwrap_err().to_string();
+    assert!(
+        msg.contains("diverged at t =") && msg.contains(quantity.as_str()),
+        "{msg} ({value})"
+    );
+}
+
+/// Forwards to ValvePd, but reports a non-finite input from `from` on.
+struct FailsAt {
+    inner: ValvePd,
+    from: f64,
+}
+
+impl Controller for FailsAt {
+    fn step(&mut self, m: &Measurement, r: &Reference, t: f64) -> ControlOutput {
+        let mut out = self.inner.step(m, r, t);
+        if t >= self.from {
+            out.command = JointVector::zeros();
+            out.diagnostics.non_finite_input = true;
+        }
+        out
+    }
+    fn reset(&mut self) {}
+}
+
+#[test]
+fn controller_flagging_non_finite_input_stops_the_run_at_that_sample() {
+    let sim = Simulation::new(scenario(&[("duration", "1.0")])).unwrap();
+    let mut c = FailsAt {
+        inner: pd(&sim),
+        from: 0.3,
+    };
+    let r = sim.run(&mut c);
+    match &r.outcome {
+        Outcome::Diverged { time, quantity, .. } => {
+            assert!((time - 0.3).abs() < 1e-12);
+            assert!(quantity.contains("controller input"));
+        }
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(r.record.len(), 301);
+    assert!(r.record.last().unwrap().diagnostics.non_finite_input);
+}
+
+fn assert_bit_identical(a: &Record, b: &Record) {
+    assert_eq!(a.len(), b.len());
+    let bits = |s: &Sample| -> Vec<u64> {
+        let d = &s.diagnostics;
+        let mut v = vec![s.t.to_bits()];
+        for j in [
+            s.q,
+            s.q_dot,
+            s.qd,
+            s.z1,
+            s.p_cap,
+            s.p_rod,
+            s.u,
+            s.disturbance,
+            d.z1,
+            d.command_unsaturated,
+        ] {
+            v.extend(j.iter().map(|x| x.to_bits()));
+        }
+        v.extend(s.theta_true.iter().map(|x| x.to_bits()));
+        v
+    };
+    for (x, y) in a.samples().iter().zip(b.samples()) {
+        assert_eq!(bits(x), bits(y), "at t = {}", x.t);
+    }
+}
+
+#[test]
+fn same_seeds_give_bit_identical_records_and_other_seeds_do_not() {
+    let noisy = |seed: &str| {
+        let mut s = Scenario::builtin("paper-gaussian").unwrap();
+        s.apply_overrides([
+            ("duration", "1.0"),
+            ("disturbance.seed", seed),
+            ("sensor_noise.seed", seed),
+            ("sensor_noise.sigma.q", "1e-5"),
+            ("sensor_noise.sigma.p_cap", "1e4"),
+            ("sensor_noise.quantisation.q_dot", "1e-4"),
+        ])
+        .unwrap();
+        let sim = Simulation::new(s).unwrap();
+        sim.run(&mut pd(&sim)).record
+    };
+    let (a, b, c) = (noisy("7"), noisy("7"), noisy("8"));
+    assert_bit_identical(&a, &b);
+    assert_ne!(a.samples()[500].disturbance, c.samples()[500].disturbance);
+}
+
+#[test]
+fn payload_change_takes_effect_at_its_time() {
+    let sim = Simulation::new(scenario(&[
+        ("duration", "1.0"),
+        ("truth.payload_change", "{ time = 0.5, mass = 30.0 }"),
+    ]))
+    .unwrap();
+    let r = sim.run(&mut ClosedValve);
+    let s = r.record.samples();
+    assert_eq!(s[499].theta_true[0], 20.0);
+    assert_eq!(s[500].theta_true[0], 30.0);
+    assert!(
+        (s[499].q - s[0].q).amax() < 1e-9,
+        "still at rest before the change"
+    );
+    assert!(
+        s[1000].q[1] < s[0].q[1] - 1e-5,
+        "the boom sags under the heavier load"
+    );
+    assert_eq!(r.metrics.theta_true_final[0], 30.0);
+}
+
+#[derive(Default)]
+struct Collect {
+    started: bool,
+    samples: Vec<Sample>,
+    finished: Option<Outcome>,
+    fail_after: Option<usize>,
+}
+
+impl RunObserver for Collect {
+    fn on_start(&mut self, _: &Scenario) {
+        self.started = true;
+    }
+    fn on_sample(&mut self, s: &Sample) -> Result<(), SimError> {
+        if self.fail_after.is_some_and(|n| self.samples.len() >= n) {
+            return Err(SimError::Observer("disk full".into()));
+        }
+        self.samples.push(*s);
+        Ok(())
+    }
+    fn on_finish(&mut self, outcome: &Outcome, _: &diarc_sim::Metrics) {
+        self.finished = Some(outcome.clone());
+    }
+}
+
+#[test]
+fn observer_sees_the_decimated_record_and_its_failure_stops_the_run() {
+    let sim = Simulation::new(scenario(&[
+        ("duration", "1.0"),
+        ("logging.decimation", "7"),
+    ]))
+    .unwrap();
+    let mut obs = Collect::default();
+    let r = sim.run_observed(&mut pd(&sim), &mut obs);
+    assert!(obs.started && obs.finished == Some(Outcome::Completed));
+    // k = 0, 7, ..., 994 and the final sample k = 1000.
+    assert_eq!(r.record.len(), 143 + 1);
+    assert_eq!(obs.samples, r.record.samples());
+    assert_eq!(r.record.last().unwrap().t, 1.0);
+    assert_eq!(
+        r.metrics.control_steps, 1001,
+        "metrics use every control sample"
+    );
+
+    let mut failing = Collect {
+        fail_after: Some(10),
+        ..Default::default()
+    };
+    let r = sim.run_observed(&mut pd(&sim), &mut failing);
+    assert!(
+        matches!(r.outcome, Outcome::Aborted { .. }),
+        "{:?}",
+        r.outcome
+    );
+    assert!(r.outcome.to_string().contains("disk full"));
+    assert_eq!(failing.finished, Some(r.outcome.clone()));
+    assert_eq!(r.record.len(), 11);
+}
+
+#[test]
+fn logging_disabled_records_nothing_but_still_measures() {
+    let sim = Simulation::new(scenario(&[
+        ("duration", "0.5"),
+        ("logging.enabled", "false"),
+    ]))
+    .unwrap();
+    let r = sim.run(&mut pd(&sim));
+    assert!(r.record.is_empty());
+    assert_eq!(r.metrics.control_steps, 501);
+    assert!(r.metrics.max_abs_z1.iter().all(|e| e.is_finite()));
+    let json = serde_json::to_string(&r.metrics).unwrap();
+    assert!(
+        json.contains("\"max_abs_z1\"") && json.contains("\"theorem_1a\":null"),
+        "{json}"
+    );
+}
