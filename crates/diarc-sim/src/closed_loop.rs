@@ -13,7 +13,7 @@ use std::time::Instant;
 
 use diarc_core::JointVector;
 use diarc_core::ParamVector;
-use diarc_core::control::Controller;
+use diarc_core::control::{AnyController, Controller};
 use diarc_core::plant::{Plant, PlantState, PlantVector};
 
 use crate::disturbance::DisturbanceSource;
@@ -86,6 +86,17 @@ impl Simulation {
     /// Joint names, base outwards.
     pub fn joint_names(&self) -> &[String; 3] {
         &self.joint_names
+    }
+
+    /// The scenario's controller (`[controller]`), built on its model of the plant.
+    pub fn controller(&self) -> Result<AnyController, SimError> {
+        self.scenario.build_controller(&self.plant.arm)
+    }
+
+    /// Run the scenario's own controller, streaming logged samples to `observer`.
+    pub fn run_scenario(&self, observer: &mut dyn RunObserver) -> Result<RunResult, SimError> {
+        let mut controller = self.controller()?;
+        Ok(self.run_observed(&mut controller, observer))
     }
 
     /// Run `controller` (already built with the scenario's sample time) from its current state.

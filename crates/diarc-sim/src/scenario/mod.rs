@@ -1,8 +1,8 @@
 //! A scenario: everything a run needs, as one serde document (TOML or JSON).
 //!
-//! arm (URDF) + true hydraulics and plant options + true parameters + disturbance + sensor noise
-//! + trajectory + duration + initial state + controller + controller-model errors + numerics +
-//! logging. Every section has defaults (the paper's set-up, `scenarios/paper-constant.toml`),
+//! It holds the arm (URDF), the true hydraulics and plant options, the true parameters, the
+//! disturbance, sensor noise, trajectory, duration, initial state, the controller, the
+//! controller-model errors, numerics and logging. Every section has defaults (the paper's set-up, `scenarios/paper-constant.toml`),
 //! so a file states only what it changes; unknown keys are rejected.
 
 mod builtin;
@@ -18,7 +18,7 @@ use std::path::Path;
 
 use diarc_core::JointVector;
 use diarc_core::arm::{ArmModel, DEFAULT_ARM_URDF};
-use diarc_core::control::Trajectory;
+use diarc_core::control::{AnyController, ControllerSettings, Trajectory};
 use diarc_core::error::{ModelError, check_positive, check_range};
 use diarc_core::hydraulics::{HydraulicParams, PlantOptions};
 use diarc_core::plant::Plant;
@@ -26,23 +26,6 @@ use serde::{Deserialize, Serialize};
 
 use crate::disturbance::DisturbanceSpec;
 use crate::error::SimError;
-
-/// The controller section. Placeholder until `diarc_core::control::ControllerSettings` lands;
-/// it then becomes that type (kind, gains, estimator, `sample_time`).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct ControllerSection {
-    /// Control period `Ts` (s); the controller runs with a zero-order hold.
-    pub sample_time: f64,
-}
-
-impl Default for ControllerSection {
-    fn default() -> Self {
-        Self {
-            sample_time: 1.0e-3,
-        }
-    }
-}
 
 /// A complete simulation set-up. `Default` is the paper's constant-disturbance scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -68,8 +51,8 @@ pub struct Scenario {
     pub duration: f64,
     /// Initial state.
     pub initial: InitialState,
-    /// The controller and its sample time.
-    pub controller: ControllerSection,
+    /// The controller: kind (diarc, direct_arc, robust, pid), gains, estimator, sample time.
+    pub controller: ControllerSettings,
     /// How the controller's hydraulic model differs from the plant.
     pub controller_model: ControllerModel,
     /// Integration settings.
@@ -91,7 +74,7 @@ impl Default for Scenario {
             trajectory: Trajectory::default(),
             duration: 10.0,
             initial: InitialState::default(),
-            controller: ControllerSection::default(),
+            controller: ControllerSettings::default(),
             controller_model: ControllerModel::default(),
             numerics: Numerics::default(),
             logging: Logging::default(),
@@ -112,10 +95,11 @@ impl Scenario {
         } else {
             Self::from_toml_str(&text)?
         };
-        if s.arm.urdf != "default" && Path::new(&s.arm.urdf).is_relative() {
-            if let Some(dir) = path.parent() {
-                s.arm.urdf = dir.join(&s.arm.urdf).display().to_string();
-            }
+        if s.arm.urdf != "default"
+            && Path::new(&s.arm.urdf).is_relative()
+            && let Some(dir) = path.parent()
+        {
+            s.arm.urdf = dir.join(&s.arm.urdf).display().to_string();
         }
         Ok(s)
     }
@@ -164,6 +148,12 @@ impl Scenario {
         self.controller_model.apply(&self.hydraulics)
     }
 
+    /// Build the controller on its model: the scenario's arm and the controller's hydraulics
+    /// ([`Self::controller_hydraulics`]).
+    pub fn build_controller(&self, arm: &ArmModel) -> Result<AnyController, SimError> {
+        Ok(self.controller.build(arm, &self.controller_hydraulics())?)
+    }
+
     /// The initial joint angles: `initial.q0` or `qd(0)` (rad).
     pub fn initial_q(&self) -> JointVector {
         self.initial
@@ -200,12 +190,7 @@ impl Scenario {
             self.hydraulics.return_pressure,
             self.hydraulics.supply_pressure,
         )?;
-        check_range(
-            "controller.sample_time",
-            self.controller.sample_time,
-            1e-6,
-            1.0,
-        )?;
+        self.controller.validate()?;
         self.controller_model.validate(&self.hydraulics)?;
         substeps(self.numerics.plant_step, self.control_period())?;
         if self.duration < self.control_period() {

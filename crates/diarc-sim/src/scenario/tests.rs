@@ -257,3 +257,22 @@ fn unknown_builtin_lists_the_available_names() {
         "{e}"
     );
 }
+
+#[test]
+fn changing_the_controller_kind_keeps_its_other_settings() {
+    let mut s = Scenario::from_toml_str("[controller.pid]\nkp = [10.0, 20.0, 30.0]\n").unwrap();
+    s.apply_override("controller.kind", "pid").unwrap();
+    assert_eq!(s.controller.kind, diarc_core::control::ControllerKind::Pid);
+    assert_eq!(s.controller.pid.kp, [10.0, 20.0, 30.0]);
+    let f =
+        Scenario::from_toml_str("[controller]\nkind = \"robust\"\nsample_time = 2e-3\n").unwrap();
+    assert_eq!(f.controller.gains, Scenario::default().controller.gains);
+    assert_eq!(f.controller.sample_time, 2e-3);
+    let e = Scenario::from_toml_str("[controller]\nsample_time = 0.5\n")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("controller.sample_time") && e.contains("0.5"),
+        "{e}"
+    );
+}

@@ -1,14 +1,18 @@
 //! Scenario documents as trees: partial files merged over the defaults, `--set key.path=value`
 //! overrides, and deserialisation errors that name the dotted key path.
 //!
-//! Merge rule: tables merge key by key; any other value (arrays included) replaces. A table whose
-//! `kind` (a tagged enum: trajectory, disturbance, ...) differs from the base's replaces the
-//! base's table whole, so switching kinds does not inherit the old kind's fields.
+//! Merge rule: tables merge key by key; any other value (arrays included) replaces. For the
+//! tagged enums ([`TAGGED`]: the fields depend on `kind`), a table whose `kind` differs from the
+//! base's replaces the base's table whole, so switching kinds does not inherit the old kind's
+//! fields. (`controller.kind` is a plain field: the other controller sections are kept.)
 
 use toml::{Table, Value};
 
 use super::Scenario;
 use crate::error::SimError;
+
+/// Top-level sections that are internally tagged enums (`kind = "..."` selects the fields).
+pub const TAGGED: [&str; 2] = ["trajectory", "disturbance"];
 
 impl Scenario {
     /// Parse a TOML scenario over the defaults and validate it.
@@ -70,7 +74,7 @@ impl Scenario {
 
     fn from_table_over_default(user: Table) -> Result<Self, SimError> {
         let mut base = Scenario::default().to_table();
-        merge(&mut base, user);
+        merge(&mut base, user, true);
         Self::from_table(base)
     }
 
@@ -97,10 +101,13 @@ fn parse_value(text: &str) -> Value {
         .unwrap_or_else(|| Value::String(text.to_string()))
 }
 
-fn merge(base: &mut Table, user: Table) {
+fn merge(base: &mut Table, user: Table, top: bool) {
     for (key, value) in user {
+        let tagged = top && TAGGED.contains(&key.as_str());
         match (base.get_mut(&key), value) {
-            (Some(Value::Table(b)), Value::Table(u)) if same_kind(b, &u) => merge(b, u),
+            (Some(Value::Table(b)), Value::Table(u)) if !tagged || same_kind(b, &u) => {
+                merge(b, u, false)
+            }
             (_, v) => {
                 base.insert(key, v);
             }
@@ -120,7 +127,8 @@ fn set_path(tree: &mut Table, path: &str, value: Value) -> Result<(), SimError> 
     let result = if keys.iter().any(|k| k.trim().is_empty()) {
         Err("empty key in the dotted path".to_string())
     } else {
-        set_in_table(tree, &keys, value)
+        let tagged = keys.len() == 2 && TAGGED.contains(&keys[0]);
+        set_in_table(tree, &keys, value, tagged)
     };
     result.map_err(|message| SimError::Override {
         path: path.to_string(),
@@ -128,11 +136,11 @@ fn set_path(tree: &mut Table, path: &str, value: Value) -> Result<(), SimError> 
     })
 }
 
-fn set_in_table(t: &mut Table, keys: &[&str], value: Value) -> Result<(), String> {
+fn set_in_table(t: &mut Table, keys: &[&str], value: Value, tagged: bool) -> Result<(), String> {
     match keys {
         [last] => {
             // Switching a tagged enum's kind drops the old kind's fields.
-            if *last == "kind" && t.get("kind").is_some_and(|k| *k != value) {
+            if tagged && *last == "kind" && t.get("kind").is_some_and(|k| *k != value) {
                 t.clear();
             }
             t.insert(last.to_string(), value);
@@ -142,15 +150,21 @@ fn set_in_table(t: &mut Table, keys: &[&str], value: Value) -> Result<(), String
             let c = t
                 .entry(key.to_string())
                 .or_insert_with(|| Value::Table(Table::new()));
-            set_in_value(c, key, rest, value)
+            set_in_value(c, key, rest, value, tagged)
         }
         [] => Err("empty path".to_string()),
     }
 }
 
-fn set_in_value(node: &mut Value, name: &str, keys: &[&str], value: Value) -> Result<(), String> {
+fn set_in_value(
+    node: &mut Value,
+    name: &str,
+    keys: &[&str],
+    value: Value,
+    tagged: bool,
+) -> Result<(), String> {
     match node {
-        Value::Table(t) => set_in_table(t, keys, value),
+        Value::Table(t) => set_in_table(t, keys, value, tagged),
         Value::Array(a) => {
             let i: usize = keys[0]
                 .parse()
@@ -163,7 +177,7 @@ fn set_in_value(node: &mut Value, name: &str, keys: &[&str], value: Value) -> Re
                 *slot = value;
                 Ok(())
             } else {
-                set_in_value(slot, keys[0], &keys[1..], value)
+                set_in_value(slot, keys[0], &keys[1..], value, false)
             }
         }
         _ => Err(format!("`{name}` is neither a table nor an array")),
