@@ -1,0 +1,58 @@
+//! The simulator's loop allocates nothing per step: a whole run allocates the same number of
+//! times (setup, the record's one preallocation) whatever its length, logging on or off.
+//! Counted by a global allocator of this test binary.
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
+
+use ::diarc::sim::{Outcome, Scenario, Simulation};
+
+struct Counting;
+
+thread_local! {
+    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
+}
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.with(|c| c.set(c.get() + 1));
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+fn run_allocations(duration: &str, logging: &str, scenario: &str) -> u64 {
+    let mut s = Scenario::builtin(scenario).unwrap();
+    s.apply_overrides([("duration", duration), ("logging.enabled", logging)])
+        .unwrap();
+    let sim = Simulation::new(s).unwrap();
+    let mut controller = sim.controller().unwrap();
+    let before = ALLOCATIONS.with(|c| c.get());
+    let r = sim.run(&mut controller);
+    let after = ALLOCATIONS.with(|c| c.get());
+    assert_eq!(r.outcome, Outcome::Completed);
+    after - before
+}
+
+#[test]
+fn run_allocations_do_not_grow_with_the_number_of_steps() {
+    for scenario in Scenario::builtin_names() {
+        for logging in ["false", "true"] {
+            let short = run_allocations("0.2", logging, scenario);
+            let long = run_allocations("2.0", logging, scenario);
+            assert_eq!(
+                short, long,
+                "{scenario}, logging {logging}: {short} allocations for 0.2 s, {long} for 2 s"
+            );
+        }
+    }
+}
