@@ -12,8 +12,10 @@ fn main() {
         .map(|s| s.parse().unwrap())
         .unwrap_or(1e-3);
     let plant = Plant::default_arm();
-    let mut settings = ControllerSettings::default();
-    settings.sample_time = ts;
+    let mut settings = ControllerSettings {
+        sample_time: ts,
+        ..Default::default()
+    };
     settings.kind = match kind.as_str() {
         "robust" => ControllerKind::Robust,
         "pid" => ControllerKind::Pid,

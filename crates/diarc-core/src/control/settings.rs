@@ -93,8 +93,8 @@ impl ControllerSettings {
         };
         Ok(match self.kind {
             ControllerKind::Diarc => AnyController::Diarc(diarc(Adaptation::LeastSquares {
-                regressor: FilteredRegressor::new(self.regression.clone())?,
-                estimator: LeastSquares::new(self.estimator.clone())?,
+                regressor: FilteredRegressor::new(self.regression)?,
+                estimator: LeastSquares::new(self.estimator)?,
             })),
             ControllerKind::DirectArc => AnyController::DirectArc(diarc(Adaptation::gradient(
                 &self.gradient,

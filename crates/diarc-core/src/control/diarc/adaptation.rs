@@ -58,7 +58,9 @@ pub(crate) struct AdaptationReport {
     pub rate_limited: bool,
 }
 
-/// The adaptation in use.
+/// The adaptation in use. Held by value (not boxed) so the controller is one flat,
+/// allocation-free struct; only one exists per controller.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
 pub(crate) enum Adaptation {
     /// Indirect: filtered regression + least squares (35)-(37).
@@ -78,7 +80,7 @@ impl Adaptation {
             gamma: ParamMatrix::from_diagonal(&ParamVector::from(settings.gamma)),
             theta: estimator.theta0,
             rate: ParamVector::zeros(),
-            bounds: estimator.bounds.clone(),
+            bounds: estimator.bounds,
             scale: estimator.scale,
             rate_limit: estimator.rate_limit,
         })
