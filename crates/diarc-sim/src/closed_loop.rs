@@ -221,12 +221,13 @@ impl Simulation {
             }
         }
         let wall = started.elapsed().as_secs_f64();
-        let metrics = metrics.finish(
+        let mut metrics = metrics.finish(
             &s.name,
             &self.joint_names,
             (plant_steps, t_reached, wall),
             !outcome.is_completed(),
         );
+        metrics.theorem_1a = crate::theorem::theorem_1a(s, &plant, record.samples());
         observer.on_finish(&outcome, &metrics);
         RunResult {
             record,

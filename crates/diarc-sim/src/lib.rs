@@ -11,6 +11,7 @@ pub mod disturbance;
 pub mod error;
 pub mod integrator;
 pub mod scenario;
+pub mod theorem;
 
 pub use error::SimError;
 pub use scenario::Scenario;

@@ -28,6 +28,11 @@ pub struct DiarcGains {
     pub fast_compensation_gain: f64,
     /// Bound on the fast compensation torque (N m).
     pub fast_compensation_max: f64,
+    /// `eps2` of condition (18)(i) (W): the design's step-1 robustness budget (the paper's 1e4).
+    /// Not used by the law itself; `Ks2` is derived from it, and the Theorem 1A check uses it.
+    pub eps2: f64,
+    /// `eps3` of condition (32)(i) (the paper's 1e5); as `eps2`, for the Theorem 1A check.
+    pub eps3: f64,
 }
 
 impl Default for DiarcGains {
@@ -40,6 +45,8 @@ impl Default for DiarcGains {
             ks3: 10.0,
             fast_compensation_gain: 0.0,
             fast_compensation_max: 20.0,
+            eps2: 1e4,
+            eps3: 1e5,
         }
     }
 }
@@ -68,6 +75,8 @@ impl DiarcGains {
             0.0,
             1e6,
         )?;
+        check_positive(&format!("{path}.eps2"), self.eps2)?;
+        check_positive(&format!("{path}.eps3"), self.eps3)?;
         Ok(())
     }
 }
