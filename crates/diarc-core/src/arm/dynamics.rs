@@ -12,89 +12,124 @@ use nalgebra::{Matrix3, Vector3};
 
 use super::determinant::{adjugate, determinant};
 use super::kinematics::{
-    ArmKinematics, angular_jacobian, angular_jacobian_dot, angular_velocities, forward_kinematics,
-    payload_jacobian, point_jacobian, point_jacobian_dot,
+    ArmKinematics, VelocityKinematics, forward_kinematics, point_jacobians, velocity_kinematics,
 };
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
-/// `Mc`: the mass matrix of the links alone (kg m^2).
-pub(crate) fn link_mass_matrix<T: Scalar>(model: &ArmModel, kin: &ArmKinematics<T>) -> Matrix3<T> {
+/// `Jw_i` (columns `z_j`, `j <= i`) or `Jw_i'` (columns `w_j x z_j`): zero beyond column `i`.
+#[inline]
+fn columns_upto<T: Scalar>(cols: &[Vector3<T>; 3], i: usize) -> Matrix3<T> {
+    Matrix3::from_fn(|r, c| if c <= i { cols[c][r] } else { T::zero() })
+}
+
+/// `Mc`: the mass matrix of the links alone (kg m^2), from the COM Jacobians `jv`:
+/// `sum_i m_i Jv_i^T Jv_i` (columns beyond `i` vanish) plus the rotational part
+/// `z_j^T S_k z_k` (`j <= k`), `S_k = sum_{i >= k} Iw_i` the composite central inertia.
+pub(crate) fn link_mass_matrix<T: Scalar>(
+    model: &ArmModel,
+    kin: &ArmKinematics<T>,
+    jv: &[Matrix3<T>; 3],
+) -> Matrix3<T> {
     let mut m = Matrix3::zeros();
-    for i in 0..3 {
-        let jv = point_jacobian(kin, &kin.com[i], i);
-        let jw = angular_jacobian(kin, i);
-        m += jv.tr_mul(&jv) * T::c(model.joints[i].link.mass)
-            + jw.tr_mul(&(kin.inertia_world[i] * jw));
+    let mut composite = Matrix3::zeros();
+    for k in (0..3).rev() {
+        composite += kin.inertia_world[k];
+        let sz = composite * kin.axis[k];
+        for j in 0..=k {
+            m[(j, k)] = kin.axis[j].dot(&sz);
+        }
     }
+    for (i, jac) in jv.iter().enumerate() {
+        let mass = T::c(model.joints[i].link.mass);
+        for k in 0..=i {
+            let ck = jac.column(k) * mass;
+            for j in 0..=k {
+                m[(j, k)] += jac.column(j).dot(&ck);
+            }
+        }
+    }
+    symmetric_from_upper(m)
+}
+
+/// Copy the upper triangle onto the lower one.
+#[inline]
+fn symmetric_from_upper<T: Scalar>(mut m: Matrix3<T>) -> Matrix3<T> {
+    m[(1, 0)] = m[(0, 1)];
+    m[(2, 0)] = m[(0, 2)];
+    m[(2, 1)] = m[(1, 2)];
     m
 }
 
 /// `ML = Jp^T Jp`: the mass matrix per kilogram of payload (m^2).
-pub(crate) fn payload_mass_matrix<T: Scalar>(
-    model: &ArmModel,
-    kin: &ArmKinematics<T>,
-) -> Matrix3<T> {
-    let jp = payload_jacobian(model, kin);
-    jp.tr_mul(&jp)
+pub(crate) fn payload_mass_matrix<T: Scalar>(jp: &Matrix3<T>) -> Matrix3<T> {
+    let mut m = Matrix3::zeros();
+    for k in 0..3 {
+        for j in 0..=k {
+            m[(j, k)] = jp.column(j).dot(&jp.column(k));
+        }
+    }
+    symmetric_from_upper(m)
 }
 
-/// `Gc`: gravity torque of the links alone (N m).
+/// `Gc`: gravity torque of the links alone (N m), by composite masses:
+/// `Gc_j = z_j . ((sum_{i >= j} m_i c_i - m_{>=j} o_j) x (-g))`, i.e. `-sum_i m_i Jv_i^T g`.
 pub(crate) fn link_gravity<T: Scalar>(model: &ArmModel, kin: &ArmKinematics<T>) -> Vector3<T> {
-    let g: Vector3<T> = model.gravity.map(T::c);
+    let minus_g: Vector3<T> = -model.gravity.map(T::c);
     let mut out = Vector3::zeros();
-    for i in 0..3 {
-        let jv = point_jacobian(kin, &kin.com[i], i);
-        out -= jv.tr_mul(&g) * T::c(model.joints[i].link.mass);
+    let (mut first_moment, mut mass) = (Vector3::zeros(), T::zero());
+    for j in (0..3).rev() {
+        let m = T::c(model.joints[j].link.mass);
+        first_moment += kin.com[j] * m;
+        mass += m;
+        out[j] = kin.axis[j].dot(&(first_moment - kin.origin[j] * mass).cross(&minus_g));
     }
     out
 }
 
 /// `GL = -Jp^T g`: gravity torque per kilogram of payload (N m/kg).
-pub(crate) fn payload_gravity<T: Scalar>(model: &ArmModel, kin: &ArmKinematics<T>) -> Vector3<T> {
-    let g: Vector3<T> = model.gravity.map(T::c);
-    -payload_jacobian(model, kin).tr_mul(&g)
+pub(crate) fn payload_gravity<T: Scalar>(model: &ArmModel, jp: &Matrix3<T>) -> Vector3<T> {
+    -jp.tr_mul(&model.gravity.map(T::c))
 }
 
 /// `Cc`: the Christoffel-consistent Coriolis/centrifugal matrix of the links (kg m^2/s).
 pub(crate) fn link_coriolis<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,
-    qd: &Vector3<T>,
+    vk: &VelocityKinematics<T>,
 ) -> Matrix3<T> {
-    let omega = angular_velocities(kin, qd);
     let half = T::c(0.5);
     let mut c = Matrix3::zeros();
     for i in 0..3 {
-        let jv = point_jacobian(kin, &kin.com[i], i);
-        let jv_dot = point_jacobian_dot(kin, &omega, &kin.com[i], i, qd);
-        let jw = angular_jacobian(kin, i);
-        let jw_dot = angular_jacobian_dot(kin, &omega, i);
+        let jw = columns_upto(&kin.axis, i);
+        let jw_dot = columns_upto(&vk.axis_rate, i);
         let iw = kin.inertia_world[i];
-        let w = omega[i].cross_matrix();
-        let b = (w * iw - iw * w - (iw * omega[i]).cross_matrix()) * half;
-        c += jv.tr_mul(&jv_dot) * T::c(model.joints[i].link.mass)
+        let w = vk.omega[i].cross_matrix();
+        let b = (w * iw - iw * w - (iw * vk.omega[i]).cross_matrix()) * half;
+        c += vk.jv[i].tr_mul(&vk.jv_dot[i]) * T::c(model.joints[i].link.mass)
             + jw.tr_mul(&(iw * jw_dot + b * jw));
     }
     c
 }
 
 /// `CL = Jp^T Jp'`: the Coriolis matrix per kilogram of payload (m^2/s).
-pub(crate) fn payload_coriolis<T: Scalar>(
+pub(crate) fn payload_coriolis<T: Scalar>(vk: &VelocityKinematics<T>) -> Matrix3<T> {
+    vk.jp.tr_mul(&vk.jp_dot)
+}
+
+/// `M = Mc + mL ML` from kinematics (kg m^2).
+fn mass_matrix_at<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,
-    qd: &Vector3<T>,
+    payload_mass: T,
 ) -> Matrix3<T> {
-    let omega = angular_velocities(kin, qd);
-    let carrier = model.payload.joint;
-    let jp = point_jacobian(kin, &kin.payload, carrier);
-    jp.tr_mul(&point_jacobian_dot(kin, &omega, &kin.payload, carrier, qd))
+    let (jv, jp) = point_jacobians(model, kin);
+    link_mass_matrix(model, kin, &jv) + payload_mass_matrix(&jp) * payload_mass
 }
 
 /// The joint-space mass matrix `M(q) = Mc + mL ML` (kg m^2) at `q` (rad), payload `mL` (kg).
 pub fn mass_matrix<T: Scalar>(model: &ArmModel, q: &Vector3<T>, payload_mass: T) -> Matrix3<T> {
-    let kin = forward_kinematics(model, q);
-    link_mass_matrix(model, &kin) + payload_mass_matrix(model, &kin) * payload_mass
+    mass_matrix_at(model, &forward_kinematics(model, q), payload_mass)
 }
 
 /// The Christoffel-consistent Coriolis matrix `C(q, q') = Cc + mL CL` (kg m^2/s).
@@ -105,13 +140,15 @@ pub fn coriolis_matrix<T: Scalar>(
     payload_mass: T,
 ) -> Matrix3<T> {
     let kin = forward_kinematics(model, q);
-    link_coriolis(model, &kin, qd) + payload_coriolis(model, &kin, qd) * payload_mass
+    let vk = velocity_kinematics(model, &kin, qd);
+    link_coriolis(model, &kin, &vk) + payload_coriolis(&vk) * payload_mass
 }
 
 /// The gravity torque `G(q) = Gc + mL GL` (N m): the torque that holds the arm still.
 pub fn gravity_torque<T: Scalar>(model: &ArmModel, q: &Vector3<T>, payload_mass: T) -> Vector3<T> {
     let kin = forward_kinematics(model, q);
-    link_gravity(model, &kin) + payload_gravity(model, &kin) * payload_mass
+    let jp = super::kinematics::payload_jacobian(model, &kin);
+    link_gravity(model, &kin) + payload_gravity(model, &jp) * payload_mass
 }
 
 /// Bias torque `C(q, q') q' + G(q)` (N m), computed without forming `C`.
@@ -125,30 +162,62 @@ pub fn nonlinear_effects<T: Scalar>(
     nonlinear_effects_at(model, &kin, qd, payload_mass)
 }
 
-/// [`nonlinear_effects`] from precomputed kinematics: sum over bodies of
-/// `Jv^T m (a_c - g) + Jw^T (Iw Jw' q' + w x Iw w)`, with `a_c = Jv' q'`.
+/// [`nonlinear_effects`] from precomputed kinematics by the recursive Newton-Euler algorithm
+/// at `q'' = 0`, O(n). Forward: `w_i = w_{i-1} + z_i q'_i`, `a_i = a_{i-1} + w_{i-1} x z_i q'_i`
+/// (rad/s^2), origin accelerations `ao_i = ao_{i-1} + a_{i-1} x d + w_{i-1} x (w_{i-1} x d)`,
+/// `d = o_i - o_{i-1}`, from `ao_0 = -g` (gravity folded in), and the centre-of-mass (or payload)
+/// acceleration `ac = ao_i + a_i x r + w_i x (w_i x r)` (m/s^2). Backward: force `f` (N) and
+/// moment `n` about `o_i` (N m) of the subtree, `tau_i = z_i . n`. This equals
+/// `sum_i Jv_i^T m_i (Jv_i' q' - g) + Jw_i^T (Iw_i Jw_i' q' + w_i x Iw_i w_i)` plus the payload.
 pub(crate) fn nonlinear_effects_at<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,
     qd: &Vector3<T>,
     payload_mass: T,
 ) -> Vector3<T> {
-    let omega = angular_velocities(kin, qd);
-    let g: Vector3<T> = model.gravity.map(T::c);
-    let mut h = Vector3::zeros();
-    for i in 0..3 {
-        let jv = point_jacobian(kin, &kin.com[i], i);
-        let acc = point_jacobian_dot(kin, &omega, &kin.com[i], i, qd) * qd;
-        let jw = angular_jacobian(kin, i);
-        let iw = kin.inertia_world[i];
-        let alpha = angular_jacobian_dot(kin, &omega, i) * qd;
-        h += jv.tr_mul(&(acc - g)) * T::c(model.joints[i].link.mass)
-            + jw.tr_mul(&(iw * alpha + omega[i].cross(&(iw * omega[i]))));
-    }
     let carrier = model.payload.joint;
-    let jp = point_jacobian(kin, &kin.payload, carrier);
-    let acc = point_jacobian_dot(kin, &omega, &kin.payload, carrier, qd) * qd;
-    h + jp.tr_mul(&(acc - g)) * payload_mass
+    let mut omega = [Vector3::zeros(); 3];
+    let mut alpha = [Vector3::zeros(); 3];
+    let mut acc_com = [Vector3::zeros(); 3];
+    let mut acc_payload = Vector3::zeros();
+    let (mut w, mut a): (Vector3<T>, Vector3<T>) = (Vector3::zeros(), Vector3::zeros());
+    let mut ao: Vector3<T> = -model.gravity.map(T::c);
+    let point_acc = |ao: &Vector3<T>, a: &Vector3<T>, w: &Vector3<T>, r: Vector3<T>| {
+        ao + a.cross(&r) + w.cross(&w.cross(&r))
+    };
+    for i in 0..3 {
+        if i > 0 {
+            ao = point_acc(&ao, &a, &w, kin.origin[i] - kin.origin[i - 1]);
+        }
+        let zq = kin.axis[i] * qd[i];
+        a += w.cross(&zq);
+        w += zq;
+        (omega[i], alpha[i]) = (w, a);
+        acc_com[i] = point_acc(&ao, &a, &w, kin.com[i] - kin.origin[i]);
+        if i == carrier {
+            acc_payload = point_acc(&ao, &a, &w, kin.payload - kin.origin[i]);
+        }
+    }
+    let mut tau = Vector3::zeros();
+    let (mut f, mut n): (Vector3<T>, Vector3<T>) = (Vector3::zeros(), Vector3::zeros());
+    for i in (0..3).rev() {
+        if i < 2 {
+            n += (kin.origin[i + 1] - kin.origin[i]).cross(&f);
+        }
+        let iw = kin.inertia_world[i];
+        let fi = acc_com[i] * T::c(model.joints[i].link.mass);
+        n += (kin.com[i] - kin.origin[i]).cross(&fi)
+            + iw * alpha[i]
+            + omega[i].cross(&(iw * omega[i]));
+        f += fi;
+        if i == carrier {
+            let fp = acc_payload * payload_mass;
+            n += (kin.payload - kin.origin[i]).cross(&fp);
+            f += fp;
+        }
+        tau[i] = kin.axis[i].dot(&n);
+    }
+    tau
 }
 
 /// Forward dynamics `q'' = M^-1 (tau - C q' - G)` (rad/s^2) for joint torques `tau` (N m),
@@ -161,7 +230,7 @@ pub fn forward_dynamics<T: Scalar>(
     payload_mass: T,
 ) -> Vector3<T> {
     let kin = forward_kinematics(model, q);
-    let m = link_mass_matrix(model, &kin) + payload_mass_matrix(model, &kin) * payload_mass;
+    let m = mass_matrix_at(model, &kin, payload_mass);
     let rhs = tau - nonlinear_effects_at(model, &kin, qd, payload_mass);
     adjugate(&m) * rhs / determinant(&m)
 }
@@ -175,6 +244,6 @@ pub fn inverse_dynamics<T: Scalar>(
     payload_mass: T,
 ) -> Vector3<T> {
     let kin = forward_kinematics(model, q);
-    let m = link_mass_matrix(model, &kin) + payload_mass_matrix(model, &kin) * payload_mass;
-    m * qdd + nonlinear_effects_at(model, &kin, qd, payload_mass)
+    mass_matrix_at(model, &kin, payload_mass) * qdd
+        + nonlinear_effects_at(model, &kin, qd, payload_mass)
 }

@@ -36,6 +36,21 @@ fn axis_angle<T: Scalar>(axis: &Vector3<T>, angle: T) -> Matrix3<T> {
     r
 }
 
+/// `R I R^T` (kg m^2) for a symmetric `I`: the upper triangle of `(R I) R^T`, mirrored.
+#[inline(always)]
+fn rotate_inertia<T: Scalar>(r: &Matrix3<T>, inertia: &Matrix3<f64>) -> Matrix3<T> {
+    let ri = r * inertia.map(T::c);
+    let mut out = Matrix3::zeros();
+    for k in 0..3 {
+        for j in 0..=k {
+            let v = ri.row(j).dot(&r.row(k));
+            out[(j, k)] = v;
+            out[(k, j)] = v;
+        }
+    }
+    out
+}
+
 /// Forward kinematics at joint angles `q` (rad).
 pub fn forward_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKinematics<T> {
     let mut rotation = [Matrix3::identity(); 3];
@@ -55,7 +70,7 @@ pub fn forward_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKin
         origin[i] = o;
         rotation[i] = r;
         com[i] = o + r * joint.link.com.map(T::c);
-        inertia_world[i] = r * joint.link.inertia.map(T::c) * r.transpose();
+        inertia_world[i] = rotate_inertia(&r, &joint.link.inertia);
         r_prev = r;
         p_prev = o;
     }
@@ -86,16 +101,6 @@ pub fn point_jacobian<T: Scalar>(
     jac
 }
 
-/// Angular-velocity Jacobian (3 x 3, 1) of the body moved by joint `carrier`.
-#[inline]
-pub fn angular_jacobian<T: Scalar>(kin: &ArmKinematics<T>, carrier: usize) -> Matrix3<T> {
-    let mut jac = Matrix3::zeros();
-    for j in 0..=carrier {
-        jac.set_column(j, &kin.axis[j]);
-    }
-    jac
-}
-
 /// The payload point's Jacobian `Jp = dp/dq` (m/rad), as in equation (2).
 pub fn payload_jacobian<T: Scalar>(model: &ArmModel, kin: &ArmKinematics<T>) -> Matrix3<T> {
     point_jacobian(kin, &kin.payload, model.payload.joint)
@@ -116,7 +121,7 @@ pub fn point_velocity<T: Scalar>(
     v
 }
 
-/// Angular velocity (rad/s) of each joint frame, world axes.
+/// Angular velocity (rad/s) of each joint frame, world axes: `w_i = sum_{j <= i} z_j q'_j`.
 #[inline]
 pub(crate) fn angular_velocities<T: Scalar>(
     kin: &ArmKinematics<T>,
@@ -131,42 +136,70 @@ pub(crate) fn angular_velocities<T: Scalar>(
     w
 }
 
-/// Time derivative of [`point_jacobian`] along joint rates `qd` (rad/s): column `j` is
-/// `(w_j x z_j) x (p - o_j) + z_j x (p' - o_j')`, with `w_j` the angular velocity of the frame
-/// that carries axis `j` (the joint's own rate adds nothing since `z_j x z_j = 0`).
-pub(crate) fn point_jacobian_dot<T: Scalar>(
-    kin: &ArmKinematics<T>,
-    omega: &[Vector3<T>; 3],
-    p: &Vector3<T>,
-    carrier: usize,
-    qd: &Vector3<T>,
-) -> Matrix3<T> {
-    let p_dot = point_velocity(kin, p, carrier, qd);
-    let mut jac = Matrix3::zeros();
-    for j in 0..=carrier {
-        let z_dot = omega[j].cross(&kin.axis[j]);
-        let o_dot = if j == 0 {
-            Vector3::zeros()
-        } else {
-            point_velocity(kin, &kin.origin[j], j - 1, qd)
-        };
-        jac.set_column(
-            j,
-            &(z_dot.cross(&(p - kin.origin[j])) + kin.axis[j].cross(&(p_dot - o_dot))),
-        );
-    }
-    jac
+/// Jacobians of the three centres of mass and of the payload point, with their time
+/// derivatives along `q'`, from one O(n) velocity pass shared by `M`, `C` and `G`.
+///
+/// Column `j <= i` of `Jv_i` is `z_j x (c_i - o_j)` (m/rad); of `Jv_i'` it is
+/// `(w_j x z_j) x (c_i - o_j) + z_j x (c_i' - o_j')` (m/(rad s)), with the origin velocities
+/// `o_j' = o_{j-1}' + w_{j-1} x (o_j - o_{j-1})` and `c_i' = o_i' + w_i x (c_i - o_i)` (m/s).
+/// The angular Jacobian `Jw_i` has columns `z_j`, its derivative `w_j x z_j`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct VelocityKinematics<T: Scalar> {
+    /// Angular velocity of each body (rad/s).
+    pub omega: [Vector3<T>; 3],
+    /// `w_j x z_j`: rate of each world joint axis (1/s).
+    pub axis_rate: [Vector3<T>; 3],
+    /// Centre-of-mass Jacobians `Jv_i` (m/rad).
+    pub jv: [Matrix3<T>; 3],
+    /// Their time derivatives `Jv_i'` (m/(rad s)).
+    pub jv_dot: [Matrix3<T>; 3],
+    /// Payload Jacobian `Jp` (m/rad).
+    pub jp: Matrix3<T>,
+    /// Its time derivative `Jp'` (m/(rad s)).
+    pub jp_dot: Matrix3<T>,
 }
 
-/// Time derivative of [`angular_jacobian`]: column `j` is `w_j x z_j`.
-pub(crate) fn angular_jacobian_dot<T: Scalar>(
+/// The point Jacobians alone (no rates): COMs and payload, m/rad.
+pub(crate) fn point_jacobians<T: Scalar>(
+    model: &ArmModel,
     kin: &ArmKinematics<T>,
-    omega: &[Vector3<T>; 3],
-    carrier: usize,
-) -> Matrix3<T> {
-    let mut jac = Matrix3::zeros();
-    for j in 0..=carrier {
-        jac.set_column(j, &omega[j].cross(&kin.axis[j]));
+) -> ([Matrix3<T>; 3], Matrix3<T>) {
+    let jv = [0, 1, 2].map(|i| point_jacobian(kin, &kin.com[i], i));
+    (jv, payload_jacobian(model, kin))
+}
+
+/// One velocity-kinematics pass at joint rates `qd` (rad/s), see [`VelocityKinematics`].
+pub(crate) fn velocity_kinematics<T: Scalar>(
+    model: &ArmModel,
+    kin: &ArmKinematics<T>,
+    qd: &Vector3<T>,
+) -> VelocityKinematics<T> {
+    let omega = angular_velocities(kin, qd);
+    let axis_rate = [0, 1, 2].map(|j| omega[j].cross(&kin.axis[j]));
+    let mut origin_rate = [Vector3::zeros(); 3];
+    for j in 1..3 {
+        origin_rate[j] =
+            origin_rate[j - 1] + omega[j - 1].cross(&(kin.origin[j] - kin.origin[j - 1]));
     }
-    jac
+    let point = |p: &Vector3<T>, carrier: usize| {
+        let p_dot = origin_rate[carrier] + omega[carrier].cross(&(p - kin.origin[carrier]));
+        let (mut jac, mut jac_dot) = (Matrix3::zeros(), Matrix3::zeros());
+        for j in 0..=carrier {
+            let r = p - kin.origin[j];
+            jac.set_column(j, &kin.axis[j].cross(&r));
+            let col = axis_rate[j].cross(&r) + kin.axis[j].cross(&(p_dot - origin_rate[j]));
+            jac_dot.set_column(j, &col);
+        }
+        (jac, jac_dot)
+    };
+    let bodies = [0, 1, 2].map(|i| point(&kin.com[i], i));
+    let (jp, jp_dot) = point(&kin.payload, model.payload.joint);
+    VelocityKinematics {
+        omega,
+        axis_rate,
+        jv: bodies.map(|b| b.0),
+        jv_dot: bodies.map(|b| b.1),
+        jp,
+        jp_dot,
+    }
 }

@@ -7,7 +7,7 @@ use super::dynamics::{
     link_coriolis, link_gravity, link_mass_matrix, payload_coriolis, payload_gravity,
     payload_mass_matrix,
 };
-use super::kinematics::forward_kinematics;
+use super::kinematics::{forward_kinematics, velocity_kinematics};
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
@@ -50,12 +50,13 @@ pub fn payload_split<T: Scalar>(
     qd: &Vector3<T>,
 ) -> PayloadSplit<T> {
     let kin = forward_kinematics(model, q);
+    let vk = velocity_kinematics(model, &kin, qd);
     PayloadSplit {
-        mc: link_mass_matrix(model, &kin),
-        ml: payload_mass_matrix(model, &kin),
-        cc: link_coriolis(model, &kin, qd),
-        cl: payload_coriolis(model, &kin, qd),
+        mc: link_mass_matrix(model, &kin, &vk.jv),
+        ml: payload_mass_matrix(&vk.jp),
+        cc: link_coriolis(model, &kin, &vk),
+        cl: payload_coriolis(&vk),
         gc: link_gravity(model, &kin),
-        gl: payload_gravity(model, &kin),
+        gl: payload_gravity(model, &vk.jp),
     }
 }

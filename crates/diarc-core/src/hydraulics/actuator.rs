@@ -37,8 +37,12 @@ pub fn spool_rate(options: &PlantOptions, u_max: f64, command: f64, spool: f64) 
 /// `b xL'` plus smoothed Coulomb `Fc tanh(xL'/v)`. Subtract it from the rod force.
 #[inline]
 pub fn friction_force(options: &PlantOptions, velocity: f64) -> f64 {
-    options.viscous_friction * velocity
-        + options.coulomb_friction * (velocity / options.coulomb_smoothing_velocity).tanh()
+    let viscous = options.viscous_friction * velocity;
+    if options.coulomb_friction == 0.0 {
+        // No Coulomb term (the paper's plant): skip the tanh, `0 * tanh(..)` adds nothing.
+        return viscous;
+    }
+    viscous + options.coulomb_friction * (velocity / options.coulomb_smoothing_velocity).tanh()
 }
 
 /// End-of-stroke force (N, positive extends) at extension `xL` (m) and rate `xL'` (m/s): a

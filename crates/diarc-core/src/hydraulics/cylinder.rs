@@ -80,10 +80,12 @@ impl CylinderGeometry {
     #[inline]
     pub fn kinematics<T: Scalar>(&self, q: T) -> CylinderKinematics<T> {
         let ab = self.a * self.b;
-        let psi = self.angle(q);
-        let length = self.length(q);
-        let moment_arm = T::c(f64::from(self.sign) * ab) * psi.sin() / length;
-        let moment_arm_derivative = (T::c(ab) * psi.cos() - moment_arm * moment_arm) / length;
+        let (a, b) = (self.a, self.b);
+        let (sin, cos) = self.angle(q).sin_cos();
+        let length = (T::c(a * a + b * b) - T::c(2.0 * ab) * cos).sqrt();
+        let inv_length = length.recip();
+        let moment_arm = T::c(f64::from(self.sign) * ab) * sin * inv_length;
+        let moment_arm_derivative = (T::c(ab) * cos - moment_arm * moment_arm) * inv_length;
         CylinderKinematics {
             extension: length - T::c(self.l_min),
             moment_arm,
