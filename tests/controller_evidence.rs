@@ -60,9 +60,9 @@ fn diarc_tracks_and_identifies_with_parametric_uncertainty_only() {
         "payload estimate {} kg",
         m.theta_hat_final[0]
     );
-    for i in 1..4 {
+    for e in &rel[1..] {
         assert!(
-            rel[i].abs() <= 0.02,
+            e.abs() <= 0.02,
             "torque estimates {:?}",
             m.theta_hat_final
         );
