@@ -20,35 +20,40 @@ use crate::errors::shape_error;
 /// big-endian, nested sequences). A wrong shape raises `ValueError` naming the argument, a
 /// non-numeric object `TypeError`.
 pub(crate) fn vec3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
+    vector::<3>(obj, name).map(Vector3::from)
+}
+
+/// Read argument `name` as a vector of shape `(N,)` (see [`vec3`] for what is accepted).
+pub(crate) fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
     if let Ok(array) = obj.cast::<PyArray1<f64>>() {
         let array = array.try_readonly()?;
         let view = array.as_array();
         return match view.len() {
-            3 => Ok(Vector3::new(view[0], view[1], view[2])),
-            n => Err(shape_error(name, &[3], &[n])),
+            n if n == N => Ok(std::array::from_fn(|i| view[i])),
+            n => Err(shape_error(name, &[N], &[n])),
         };
     }
     let listed = if let Ok(list) = obj.cast::<PyList>() {
-        three_floats(list.len(), |i| list.get_item(i))
+        n_floats::<N, _>(list.len(), |i| list.get_item(i))
     } else if let Ok(tuple) = obj.cast::<PyTuple>() {
-        three_floats(tuple.len(), |i| tuple.get_item(i))
+        n_floats::<N, _>(tuple.len(), |i| tuple.get_item(i))
     } else {
         None
     };
     if let Some(v) = listed {
         return Ok(v);
     }
-    from_numpy(obj, name)
+    from_numpy::<N>(obj, name)
 }
 
 /// The general (slow) path: `numpy.asarray(obj)`, which must be a numeric (bool, int or float)
-/// array of shape `(3,)`. Objects NumPy would turn into NaN (`None`) or truncate (complex) are
+/// array of shape `(N,)`. Objects NumPy would turn into NaN (`None`) or truncate (complex) are
 /// refused with `TypeError`.
-fn from_numpy(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
+fn from_numpy<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
     let py = obj.py();
     let not_numbers = |cause: Option<PyErr>| {
         let err = PyTypeError::new_err(format!(
-            "{name} must be an array-like of 3 numbers, got {}",
+            "{name} must be an array-like of {N} numbers, got {}",
             type_name(obj)
         ));
         err.set_cause(py, cause);
@@ -65,33 +70,34 @@ fn from_numpy(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>> {
     if !matches!(array.dtype().kind(), b'b' | b'i' | b'u' | b'f') {
         return Err(not_numbers(None));
     }
-    if array.shape() != [3] {
-        return Err(shape_error(name, &[3], array.shape()));
+    if array.shape() != [N] {
+        return Err(shape_error(name, &[N], array.shape()));
     }
     let array: PyArrayLikeDyn<'_, f64, AllowTypeChange> = array.extract()?;
     let view = array.as_array();
-    Ok(Vector3::new(view[[0]], view[[1]], view[[2]]))
+    Ok(std::array::from_fn(|i| view[[i]]))
 }
 
-/// The three items of a length-3 list or tuple, if all are Python floats or ints (NumPy float64
+/// The items of a length-N list or tuple, if all are Python floats or ints (NumPy float64
 /// scalars included); otherwise `None` and NumPy decides (so `[[1], [2], [3]]` or a list of
 /// 1-element arrays is reported as shape `(3, 1)`, not read as floats).
-fn three_floats<'py>(
-    len: usize,
-    item: impl Fn(usize) -> PyResult<Bound<'py, PyAny>>,
-) -> Option<Vector3<f64>> {
-    if len != 3 {
+fn n_floats<'py, const N: usize, F>(len: usize, item: F) -> Option<[f64; N]>
+where
+    F: Fn(usize) -> PyResult<Bound<'py, PyAny>>,
+{
+    if len != N {
         return None;
     }
-    let x = |i| {
+    let mut out = [0.0; N];
+    for (i, slot) in out.iter_mut().enumerate() {
         let v = item(i).ok()?;
         if v.is_instance_of::<PyFloat>() || v.is_instance_of::<PyInt>() {
-            v.extract::<f64>().ok()
+            *slot = v.extract::<f64>().ok()?;
         } else {
-            None
+            return None;
         }
-    };
-    Some(Vector3::new(x(0)?, x(1)?, x(2)?))
+    }
+    Some(out)
 }
 
 fn type_name(obj: &Bound<'_, PyAny>) -> String {

@@ -7,14 +7,26 @@
 //! * [`dynamics`]: model-first functions of equation (1), Pinocchio style:
 //!   `diarc.mass_matrix(model, q, payload_mass=0.0)`, ...
 //! * [`payload`]: the payload split (2) and determinant/adjugate coefficients (3)-(4).
-//! * [`errors`]: `diarc.DiarcError` and `diarc.ModelError(DiarcError, ValueError)`.
+//! * [`scenario`]: scenario arguments (built-in name, path, dict) and overrides;
+//!   `diarc.scenarios()`, `diarc.default_scenario()`, `diarc.load_scenario(path)`.
+//! * [`run`]: `diarc.run(scenario, **overrides)`, the whole run with the GIL released,
+//!   returning `diarc.Result` (pure Python, `python/diarc/_result.py`).
+//! * [`plant`]: `diarc.Plant` (the scenario's true plant `x' = f(t, x, u, T)`) and the
+//!   cylinder kinematics.
+//! * [`controller`]: `diarc.Controller` (any controller, stepped from Python) and
+//!   `diarc.ControlStep`.
+//! * [`errors`]: `diarc.DiarcError`, `ModelError`, `ScenarioError`, `SimulationError`.
 //! * [`convert`]: joint vectors in (array-likes of shape `(3,)`), float64 arrays out.
 
+pub mod controller;
 pub mod convert;
 pub mod dynamics;
 pub mod errors;
 pub mod model;
 pub mod payload;
+pub mod plant;
+pub mod run;
+pub mod scenario;
 
 use pyo3::prelude::*;
 
@@ -25,7 +37,18 @@ fn _diarc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add("DiarcError", py.get_type::<errors::DiarcError>())?;
     m.add("ModelError", errors::model_error_type(py)?)?;
+    m.add("ScenarioError", errors::scenario_error_type(py)?)?;
+    m.add("SimulationError", py.get_type::<errors::SimulationError>())?;
     m.add_class::<model::Model>()?;
+    m.add_class::<plant::Plant>()?;
+    m.add_class::<controller::Controller>()?;
+    m.add_class::<controller::ControlStep>()?;
+    m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(scenario::scenarios, m)?)?;
+    m.add_function(wrap_pyfunction!(scenario::default_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(scenario::load_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(plant::plant_derivative, m)?)?;
+    m.add_function(wrap_pyfunction!(plant::cylinder_kinematics, m)?)?;
     m.add_function(wrap_pyfunction!(dynamics::mass_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(dynamics::coriolis_matrix, m)?)?;
     m.add_function(wrap_pyfunction!(dynamics::gravity_torque, m)?)?;

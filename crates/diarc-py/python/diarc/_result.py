@@ -1,0 +1,285 @@
+"""The result of :func:`diarc.run`: time-major NumPy arrays, the summary metrics and the outcome.
+
+The arrays are built once by the native module (no copies on access) and are read-only, so a
+result can be shared freely. pandas and matplotlib are optional: :meth:`Result.to_pandas` and
+:meth:`Result.plot` import them when called.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+
+from diarc._diarc import SimulationError
+
+_F = npt.NDArray[np.float64]
+
+#: Names of the (T, 3) joint signals, in column order.
+JOINT_SIGNALS = (
+    "q",
+    "q_dot",
+    "qd",
+    "z1",
+    "z2",
+    "z3",
+    "u",
+    "u_unsaturated",
+    "p_cap",
+    "p_rod",
+    "pld",
+    "pld_robust",
+    "qld",
+    "qld_robust",
+    "disturbance",
+)
+#: Names of the (T, 4) parameter signals.
+PARAM_SIGNALS = ("theta_hat", "theta_hat_rate", "theta_true")
+#: Names of the (T,) signals (``t`` first).
+SCALAR_SIGNALS = (
+    "t",
+    "gamma_min_eigenvalue",
+    "gamma_max_eigenvalue",
+    "resets",
+    "saturated",
+    "projection_active",
+    "rate_limited",
+    "non_finite_input",
+)
+#: The parameters of ``theta``, in order.
+PARAM_NAMES = ("mL", "Tn1", "Tn2", "Tn3")
+
+
+class Result:
+    """The record, metrics and outcome of one closed-loop run (returned by :func:`diarc.run`).
+
+    Every array is time-major (row ``k`` is the k-th logged control sample), read-only and
+    built once. Joint order is ``joint_names`` (swing, boom, stick); SI units.
+
+    Attributes
+    ----------
+    t : ndarray, shape (T,) [s]
+        Sample times ``k Ts`` (every ``logging.decimation``-th control sample, and the last).
+    q, q_dot : ndarray, shape (T, 3) [rad], [rad/s]
+        True joint angles and rates.
+    qd : ndarray, shape (T, 3) [rad]
+        Desired joint angles.
+    z1 : ndarray, shape (T, 3) [rad]
+        True tracking error ``q - qd``.
+    z2 : ndarray, shape (T, 3) [rad/s]
+        ``q' - qr'`` as the controller computed it (13).
+    z3 : ndarray, shape (T, 3) [N]
+        Pressure-force error ``PL - PLd``.
+    u : ndarray, shape (T, 3) [V]
+        Valve command applied over the next period (saturated).
+    u_unsaturated : ndarray, shape (T, 3) [V]
+        The command before saturation.
+    p_cap, p_rod : ndarray, shape (T, 3) [Pa]
+        True cap- and rod-chamber pressures.
+    pld, pld_robust : ndarray, shape (T, 3) [N]
+        Desired load force ``PLd`` (14) and its robust part.
+    qld, qld_robust : ndarray, shape (T, 3) [m^2/s]
+        Desired load flow ``QLd`` (29) and its robust part.
+    disturbance : ndarray, shape (T, 3) [N m]
+        Disturbance torque applied over the next period.
+    theta_hat, theta_true : ndarray, shape (T, 4) [kg, N m, N m, N m]
+        Estimate and truth of ``theta = [mL, Tn1, Tn2, Tn3]``.
+    theta_hat_rate : ndarray, shape (T, 4) [kg/s, N m/s]
+        Rate of the estimate.
+    gamma_min_eigenvalue, gamma_max_eigenvalue : ndarray, shape (T,)
+        Extreme eigenvalues of the adaptation gain / covariance (normalised units).
+    resets : ndarray of uint64, shape (T,)
+        Covariance resets so far.
+    saturated, projection_active, rate_limited, non_finite_input : ndarray of bool, shape (T,)
+        Health flags of each control step.
+    summary : dict
+        The run's metrics, the same document as the CLI's summary JSON (``max_abs_z1``,
+        ``rms_z1``, ``theta_hat_final``, ``theta_within_5pct_since``, ``theorem_1a``, ...).
+    outcome : str
+        ``"completed"``, ``"diverged"`` or ``"aborted"``.
+    outcome_details : dict
+        The outcome with its fields (``time``, ``quantity``, ``value`` when diverged).
+    message : str
+        The outcome in words (``"completed"``, ``"diverged at t = ... s: p_cap[boom] = ..."``).
+    scenario : dict
+        The complete scenario that ran.
+    """
+
+    t: _F
+    q: _F
+    q_dot: _F
+    qd: _F
+    z1: _F
+    z2: _F
+    z3: _F
+    u: _F
+    u_unsaturated: _F
+    p_cap: _F
+    p_rod: _F
+    pld: _F
+    pld_robust: _F
+    qld: _F
+    qld_robust: _F
+    disturbance: _F
+    theta_hat: _F
+    theta_hat_rate: _F
+    theta_true: _F
+    gamma_min_eigenvalue: _F
+    gamma_max_eigenvalue: _F
+    resets: npt.NDArray[np.uint64]
+    saturated: npt.NDArray[np.bool_]
+    projection_active: npt.NDArray[np.bool_]
+    rate_limited: npt.NDArray[np.bool_]
+    non_finite_input: npt.NDArray[np.bool_]
+    summary: dict[str, Any]
+    outcome: str
+    outcome_details: dict[str, Any]
+    message: str
+    scenario: dict[str, Any]
+
+    def __init__(
+        self,
+        arrays: dict[str, np.ndarray],
+        summary: dict[str, Any],
+        outcome: dict[str, Any],
+        message: str,
+        scenario: dict[str, Any],
+    ) -> None:
+        # Built by the native module; not meant to be constructed by users.
+        for name, value in arrays.items():
+            object.__setattr__(self, name, value)
+        object.__setattr__(self, "summary", summary)
+        object.__setattr__(self, "outcome", outcome["status"])
+        object.__setattr__(self, "outcome_details", outcome)
+        object.__setattr__(self, "message", message)
+        object.__setattr__(self, "scenario", scenario)
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"Result is read-only (cannot set {name!r})")
+
+    def __delattr__(self, name: str) -> None:
+        raise AttributeError(f"Result is read-only (cannot delete {name!r})")
+
+    @property
+    def joint_names(self) -> tuple[str, str, str]:
+        """Joint names, base outwards (the column order of the (T, 3) arrays)."""
+        a, b, c = self.summary["joint_names"]
+        return (a, b, c)
+
+    @property
+    def completed(self) -> bool:
+        """Whether the run reached its duration."""
+        return self.outcome == "completed"
+
+    def __len__(self) -> int:
+        """Number of samples ``T``."""
+        return int(self.t.shape[0])
+
+    def __repr__(self) -> str:
+        return (
+            f"Result(scenario={self.summary['scenario']!r}, samples={len(self)}, "
+            f"outcome={self.message!r})"
+        )
+
+    def raise_for_outcome(self) -> Result:
+        """Raise :class:`diarc.SimulationError` unless the run completed; else return ``self``.
+
+        The error carries ``time`` [s], ``quantity``, ``value`` and this result as ``result``
+        (recorded up to the divergence), so ``diarc.run(...).raise_for_outcome()`` is the
+        strict form of a run.
+
+        Raises
+        ------
+        SimulationError
+            If ``outcome`` is ``"diverged"`` or ``"aborted"``.
+        """
+        if self.completed:
+            return self
+        d = self.outcome_details
+        err = SimulationError(self.message)
+        err.time = float(d.get("time", float("nan")))
+        err.quantity = str(d.get("quantity", d.get("reason", "")))
+        value = d.get("value")
+        err.value = float("nan") if value is None else float(value)
+        err.result = self
+        raise err
+
+    def to_pandas(self) -> Any:
+        """The time series as a ``pandas.DataFrame`` indexed by ``t`` [s].
+
+        Columns are ``"<signal>[<joint>]"`` for the (T, 3) signals (e.g. ``"z1[boom]"``),
+        ``"<signal>[<param>]"`` for the (T, 4) ones (``"theta_hat[mL]"``) and the signal
+        name for the (T,) ones.
+
+        Raises
+        ------
+        ImportError
+            If pandas is not installed (``pip install pandas``).
+        """
+        try:
+            import pandas as pd
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError(
+                "Result.to_pandas() needs pandas, an optional dependency: pip install pandas"
+            ) from e
+        columns: dict[str, np.ndarray] = {}
+        for name in JOINT_SIGNALS:
+            values = getattr(self, name)
+            for j, joint in enumerate(self.joint_names):
+                columns[f"{name}[{joint}]"] = values[:, j]
+        for name in PARAM_SIGNALS:
+            values = getattr(self, name)
+            for j, param in enumerate(PARAM_NAMES):
+                columns[f"{name}[{param}]"] = values[:, j]
+        for name in SCALAR_SIGNALS[1:]:
+            columns[name] = getattr(self, name)
+        return pd.DataFrame(columns, index=pd.Index(self.t, name="t"))
+
+    def plot(self, fig: Any = None) -> Any:
+        """Draw the paper's figures and return the ``matplotlib.figure.Figure``.
+
+        Row 1: tracking error ``z1`` per joint [rad]; row 2: valve input ``u`` per joint [V];
+        row 3: each estimate of ``theta = [mL, Tn1, Tn2, Tn3]`` against its truth.
+
+        Parameters
+        ----------
+        fig : matplotlib.figure.Figure, optional
+            Figure to draw into (a new 12 x 9 inch figure by default).
+
+        Raises
+        ------
+        ImportError
+            If matplotlib is not installed (``pip install matplotlib``).
+        """
+        try:
+            import matplotlib.pyplot as plt
+        except ImportError as e:  # pragma: no cover - depends on the environment
+            raise ImportError(
+                "Result.plot() needs matplotlib, an optional dependency: pip install matplotlib"
+            ) from e
+        if fig is None:
+            fig = plt.figure(figsize=(12, 9), layout="constrained")
+        grid = fig.add_gridspec(3, 12)
+        t = self.t
+        for j, joint in enumerate(self.joint_names):
+            ax = fig.add_subplot(grid[0, 4 * j : 4 * j + 4])
+            ax.plot(t, self.z1[:, j])
+            ax.set_title(f"tracking error z1 [{joint}]")
+            ax.set_ylabel("rad")
+            ax = fig.add_subplot(grid[1, 4 * j : 4 * j + 4])
+            ax.plot(t, self.u[:, j])
+            ax.set_title(f"valve input u [{joint}]")
+            ax.set_ylabel("V")
+        units = ("kg", "N m", "N m", "N m")
+        for k, (param, unit) in enumerate(zip(PARAM_NAMES, units)):
+            ax = fig.add_subplot(grid[2, 3 * k : 3 * k + 3])
+            ax.plot(t, self.theta_hat[:, k], label="estimate")
+            ax.plot(t, self.theta_true[:, k], "--", label="truth")
+            ax.set_title(f"{param}")
+            ax.set_xlabel("t [s]")
+            ax.set_ylabel(unit)
+            if k == 0:
+                ax.legend()
+        fig.suptitle(f"{self.summary['scenario']}: {self.message}")
+        return fig

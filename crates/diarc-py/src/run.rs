@@ -1,0 +1,195 @@
+//! `diarc.run`: a whole closed-loop run with the GIL released, its record turned into
+//! time-major NumPy arrays once (the column buffers are built outside the GIL and handed to
+//! NumPy without a copy), and wrapped in the pure-Python `diarc.Result`.
+
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use diarc_core::{JointVector, ParamVector};
+use diarc_sim::{RunResult, Scenario, SimError, Simulation};
+use numpy::IntoPyArray;
+use numpy::ndarray::{Array1, Array2};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyType};
+
+use crate::errors::{panic_error, panic_message, sim_error};
+use crate::scenario::{resolve, to_dict};
+
+type JointSignal = fn(&diarc_sim::Sample) -> JointVector;
+type ParamSignal = fn(&diarc_sim::Sample) -> ParamVector;
+
+/// The (T, 3) signals of a result, by name.
+const JOINT_SIGNALS: [(&str, JointSignal); 15] = [
+    ("q", |s| s.q),
+    ("q_dot", |s| s.q_dot),
+    ("qd", |s| s.qd),
+    ("z1", |s| s.z1),
+    ("z2", |s| s.diagnostics.z2),
+    ("z3", |s| s.diagnostics.z3),
+    ("u", |s| s.u),
+    ("u_unsaturated", |s| s.diagnostics.command_unsaturated),
+    ("p_cap", |s| s.p_cap),
+    ("p_rod", |s| s.p_rod),
+    ("pld", |s| s.diagnostics.pld),
+    ("pld_robust", |s| s.diagnostics.pld_robust),
+    ("qld", |s| s.diagnostics.qld),
+    ("qld_robust", |s| s.diagnostics.qld_robust),
+    ("disturbance", |s| s.disturbance),
+];
+
+/// The (T, 4) signals of a result, by name.
+const PARAM_SIGNALS: [(&str, ParamSignal); 3] = [
+    ("theta_hat", |s| s.diagnostics.theta_hat),
+    ("theta_hat_rate", |s| s.diagnostics.theta_hat_rate),
+    ("theta_true", |s| s.theta_true),
+];
+
+/// The (T,) float signals.
+const SCALAR_SIGNALS: [(&str, fn(&diarc_sim::Sample) -> f64); 3] = [
+    ("t", |s| s.t),
+    ("gamma_min_eigenvalue", |s| {
+        s.diagnostics.gamma_min_eigenvalue
+    }),
+    ("gamma_max_eigenvalue", |s| {
+        s.diagnostics.gamma_max_eigenvalue
+    }),
+];
+
+/// The (T,) boolean signals.
+const FLAG_SIGNALS: [(&str, fn(&diarc_sim::Sample) -> bool); 4] = [
+    ("saturated", |s| s.diagnostics.saturated),
+    ("projection_active", |s| s.diagnostics.projection_active),
+    ("rate_limited", |s| s.diagnostics.rate_limited),
+    ("non_finite_input", |s| s.diagnostics.non_finite_input),
+];
+
+/// A finished run with its record laid out column by column (built without the GIL).
+pub(crate) struct Finished {
+    scenario: Scenario,
+    run: RunResult,
+    joint: Vec<Array2<f64>>,
+    param: Vec<Array2<f64>>,
+    scalar: Vec<Array1<f64>>,
+    flags: Vec<Array1<bool>>,
+    resets: Array1<u64>,
+}
+
+impl Finished {
+    fn new(scenario: Scenario, run: RunResult) -> Self {
+        let samples = run.record.samples();
+        let n = samples.len();
+        let joint = JOINT_SIGNALS
+            .iter()
+            .map(|(_, f)| {
+                let flat = samples.iter().flat_map(|s| <[f64; 3]>::from(f(s)));
+                Array2::from_shape_vec((n, 3), flat.collect()).expect("n x 3 values")
+            })
+            .collect();
+        let param = PARAM_SIGNALS
+            .iter()
+            .map(|(_, f)| {
+                let flat = samples.iter().flat_map(|s| <[f64; 4]>::from(f(s)));
+                Array2::from_shape_vec((n, 4), flat.collect()).expect("n x 4 values")
+            })
+            .collect();
+        let scalar = SCALAR_SIGNALS
+            .iter()
+            .map(|(_, f)| samples.iter().map(f).collect())
+            .collect();
+        let flags = FLAG_SIGNALS
+            .iter()
+            .map(|(_, f)| samples.iter().map(f).collect())
+            .collect();
+        let resets = samples.iter().map(|s| s.diagnostics.resets).collect();
+        Self {
+            scenario,
+            run,
+            joint,
+            param,
+            scalar,
+            flags,
+            resets,
+        }
+    }
+
+    /// The arrays (read-only), by name.
+    fn arrays<'py>(self, py: Python<'py>) -> PyResult<(Bound<'py, PyDict>, Scenario, RunResult)> {
+        let out = PyDict::new(py);
+        let freeze = |a: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
+            let kwargs = PyDict::new(py);
+            kwargs.set_item("write", false)?;
+            a.call_method("setflags", (), Some(&kwargs))?;
+            Ok(a)
+        };
+        for ((name, _), a) in JOINT_SIGNALS.iter().zip(self.joint) {
+            out.set_item(name, freeze(a.into_pyarray(py).into_any())?)?;
+        }
+        for ((name, _), a) in PARAM_SIGNALS.iter().zip(self.param) {
+            out.set_item(name, freeze(a.into_pyarray(py).into_any())?)?;
+        }
+        for ((name, _), a) in SCALAR_SIGNALS.iter().zip(self.scalar) {
+            out.set_item(name, freeze(a.into_pyarray(py).into_any())?)?;
+        }
+        for ((name, _), a) in FLAG_SIGNALS.iter().zip(self.flags) {
+            out.set_item(name, freeze(a.into_pyarray(py).into_any())?)?;
+        }
+        out.set_item("resets", freeze(self.resets.into_pyarray(py).into_any())?)?;
+        Ok((out, self.scenario, self.run))
+    }
+}
+
+/// Build the simulation and run it to the end; catches panics (a diarc bug) as errors.
+pub(crate) fn simulate(scenario: Scenario) -> Result<Result<Finished, SimError>, String> {
+    catch_unwind(AssertUnwindSafe(move || {
+        let sim = Simulation::new(scenario)?;
+        let run = sim.run_scenario(&mut ())?;
+        Ok(Finished::new(sim.scenario().clone(), run))
+    }))
+    .map_err(|payload| panic_message(payload.as_ref()))
+}
+
+static RESULT_TYPE: PyOnceLock<Py<PyType>> = PyOnceLock::new();
+
+/// `diarc._result.Result`, imported once.
+fn result_type(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
+    RESULT_TYPE.import(py, "diarc._result", "Result")
+}
+
+/// Wrap a finished run in a `diarc.Result`.
+pub(crate) fn to_result<'py>(py: Python<'py>, finished: Finished) -> PyResult<Bound<'py, PyAny>> {
+    let (arrays, scenario, run) = finished.arrays(py)?;
+    let json = py.import("json")?;
+    let summary = serde_json::to_string(&run.metrics)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("metrics as JSON: {e}")))?;
+    let summary = json.call_method1("loads", (summary,))?;
+    let outcome = serde_json::to_string(&run.outcome)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("outcome as JSON: {e}")))?;
+    let outcome_details = json.call_method1("loads", (outcome,))?;
+    let message = run.outcome.to_string();
+    result_type(py)?.call1((
+        arrays,
+        summary,
+        outcome_details,
+        message,
+        to_dict(py, &scenario)?,
+    ))
+}
+
+/// Run a scenario to its end with the GIL released.
+///
+/// See `_diarc.pyi` for the documentation.
+#[pyfunction]
+#[pyo3(signature = (scenario = None, *, overrides = None, **settings))]
+pub(crate) fn run<'py>(
+    py: Python<'py>,
+    scenario: Option<&Bound<'py, PyAny>>,
+    overrides: Option<&Bound<'py, PyDict>>,
+    settings: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    let scenario = resolve(scenario, overrides, settings)?;
+    match py.detach(move || simulate(scenario)) {
+        Ok(Ok(finished)) => to_result(py, finished),
+        Ok(Err(e)) => Err(sim_error(py, &e)),
+        Err(panic) => Err(panic_error(&panic)),
+    }
+}
