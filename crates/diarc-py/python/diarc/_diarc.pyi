@@ -14,7 +14,8 @@ Conventions for every function below:
 """
 
 import os
-from typing import Final, TypedDict
+from collections.abc import Mapping, Sequence
+from typing import Any, ClassVar, Final, TypedDict, Union, final
 
 import numpy as np
 import numpy.typing as npt
@@ -23,6 +24,9 @@ __version__: Final[str]
 
 _Vec3 = npt.ArrayLike
 _Array = npt.NDArray[np.float64]
+#: A scenario argument: ``None`` (``"paper-constant"``), a built-in name, a path to a TOML or
+#: JSON file, or a dict of the scenario schema (partial dicts are merged over the defaults).
+_Scenario = Union[None, str, os.PathLike[str], Mapping[str, Any]]
 
 class DiarcError(Exception):
     """Base class of every error raised by diarc."""
@@ -39,6 +43,41 @@ class ModelError(DiarcError, ValueError):
 
     field: str | None
 
+class ScenarioError(DiarcError, ValueError):
+    """A scenario that cannot be used: an unknown built-in name, malformed TOML or JSON, an
+    unknown key, a value of the wrong type or out of range, a bad override.
+
+    Attributes
+    ----------
+    field : str or None
+        The offending key as a dotted path (e.g. ``"controller.gains.k2"``), or ``None`` when
+        the error concerns the whole document (an unknown name, malformed text).
+    """
+
+    field: str | None
+
+class SimulationError(DiarcError):
+    """A run that did not complete, raised by :meth:`Result.raise_for_outcome`.
+
+    Attributes
+    ----------
+    time : float [s]
+        Simulated time at which the divergence was detected.
+    quantity : str
+        What left its bounds (``"p_cap[boom] (at the pressure floor ...)"``, ``"q_dot[stick]"``,
+        ``"controller input ..."``).
+    value : float
+        Its value (NaN if not finite).
+    result : Result or None
+        The partial result, recorded up to ``time``.
+    """
+
+    time: float
+    quantity: str
+    value: float
+    result: Any
+
+@final
 class Model:
     """A validated 3-DOF arm (swing, boom, stick) with a payload frame, loaded from URDF.
 
@@ -116,7 +155,7 @@ class Model:
     def link_mass(self) -> float:
         """Total mass of the moving links, payload excluded [kg]."""
 
-    def __eq__(self, other: object) -> bool: ...
+    def __eq__(self, other: object, /) -> bool: ...
 
 def mass_matrix(model: Model, q: _Vec3, payload_mass: float = 0.0) -> _Array:
     """Joint-space mass (inertia) matrix ``M(q) = Mc(q) + mL ML(q)``.
@@ -284,3 +323,426 @@ def adjugate_coefficients(model: Model, q: _Vec3) -> _Array:
     ndarray, shape (3, 3, 3)
         ``out[k]`` is the coefficient of ``mL^k``: ``out[0] = adj(Mc)``, ``out[2] = adj(ML)``.
     """
+
+# --- scenarios --------------------------------------------------------------------------------
+
+def scenarios() -> list[str]:
+    """Names of the built-in scenarios, the default (``"paper-constant"``) first."""
+
+def default_scenario() -> dict[str, Any]:
+    """The complete default scenario (``"paper-constant"``) as a dict (the TOML schema).
+
+    Edit it and pass it to :func:`run`; a partial dict works too (missing keys take their
+    defaults, table by table).
+    """
+
+def load_scenario(
+    scenario: _Scenario, *, overrides: Mapping[str, Any] | None = None, **settings: Any
+) -> dict[str, Any]:
+    """Read a scenario (a file path, a built-in name or a dict), complete it with the defaults,
+    apply the overrides and validate it.
+
+    Parameters
+    ----------
+    scenario : str, os.PathLike or dict
+        A ``.toml`` or ``.json`` file (relative ``arm.urdf`` paths are taken relative to it),
+        a built-in name, or a (partial) dict.
+    overrides : mapping of str to value, optional
+        Dotted paths to values, e.g. ``{"controller.kind": "pid", "disturbance.torque.1": 5.0}``.
+    **settings
+        Keyword overrides with ``__`` for the dot: ``duration=2.0``, ``controller__kind="pid"``.
+
+    Returns
+    -------
+    dict
+        The complete scenario.
+
+    Raises
+    ------
+    FileNotFoundError
+        If a path is given and does not exist.
+    ScenarioError
+        If it is not a valid scenario; ``field`` names the offending key.
+    """
+
+# --- runs -------------------------------------------------------------------------------------
+
+def run(
+    scenario: _Scenario = None, *, overrides: Mapping[str, Any] | None = None, **settings: Any
+) -> Result:
+    """Run a scenario to its end (the plant by RK4, the controller sampled with zero-order hold).
+
+    The GIL is released for the whole run, so runs in several Python threads proceed in
+    parallel; each gives the same result as run alone (bit for bit).
+
+    Parameters
+    ----------
+    scenario : None, str, os.PathLike or dict, default None
+        ``None`` for ``"paper-constant"``, a built-in name (:func:`scenarios`), a path to a
+        TOML/JSON scenario file, or a dict of the scenario schema (partial: merged over the
+        defaults; see :func:`default_scenario`).
+    overrides : mapping of str to value, optional
+        Dotted paths to values, applied after the scenario is read (the CLI's ``--set``):
+        ``{"controller.kind": "pid", "truth.payload_mass": 35.0}``. Switching a tagged
+        section's ``kind`` (``trajectory``, ``disturbance``) drops the old kind's fields.
+    **settings
+        More overrides as keywords, ``__`` standing for the dot: ``duration=2.0``,
+        ``controller__kind="pid"``, ``controller__gains__k2=[1, 2, 3]``.
+
+    Returns
+    -------
+    Result
+        Time-major arrays, ``summary`` metrics and the ``outcome``. A run that diverges is not
+        an exception: it returns its partial result with ``outcome == "diverged"``; call
+        :meth:`Result.raise_for_outcome` for the strict form.
+
+    Raises
+    ------
+    FileNotFoundError
+        If a path is given and does not exist.
+    ScenarioError
+        If the scenario or an override is invalid (``field`` names the key), or its initial
+        state does not exist (e.g. a holding pressure beyond the supply).
+    """
+
+from diarc._result import Result as Result
+
+# --- the plant --------------------------------------------------------------------------------
+
+@final
+class Plant:
+    """The true plant of a scenario: the arm (1) driven by three valve-controlled cylinders
+    (5)-(8), with the scenario's hydraulics, optional effects and true payload.
+
+    ``x' = f(t, x, u, T)`` for your own integrators. The state is
+    ``x = [q (rad), q' (rad/s), P1 (Pa), P2 (Pa), xv (V)]``, shape (15,): joint angles, rates,
+    cap- and rod-chamber pressures and valve spool positions (a state only with valve lag).
+    Immutable and shareable between threads.
+
+    Parameters
+    ----------
+    scenario : None, str, os.PathLike or dict, default None
+        As for :func:`run`.
+    overrides, **settings
+        As for :func:`run`.
+
+    Raises
+    ------
+    ScenarioError
+        If the scenario is invalid or its initial state does not exist.
+    """
+
+    STATE_DIM: ClassVar[int]
+    """Length of the state vector: 15."""
+
+    def __new__(
+        cls,
+        scenario: _Scenario = None,
+        *,
+        overrides: Mapping[str, Any] | None = None,
+        **settings: Any,
+    ) -> Plant: ...
+    def derivative(self, x: _Vec3, u: _Vec3, torque: _Vec3, t: float = 0.0) -> _Array:
+        """The state derivative ``x' = f(t, x, u, T)``.
+
+        Parameters
+        ----------
+        x : array_like, shape (15,)
+            State ``[q, q', P1, P2, xv]`` (rad, rad/s, Pa, Pa, V).
+        u : array_like, shape (3,) [V]
+            Valve command (saturated inside).
+        torque : array_like, shape (3,) [N m]
+            Disturbance torque ``T`` added to (1).
+        t : float, default 0.0 [s]
+            Time (the plant is time-invariant; kept for integrator signatures).
+
+        Returns
+        -------
+        ndarray, shape (15,)
+            ``[q', q'', P1', P2', xv']``. Never raises for finite shapes; a non-finite input
+            gives a non-finite derivative.
+        """
+
+    def equilibrium_state(
+        self, q0: _Vec3, torque: _Vec3 | None = None, low_pressure: float = 1.0e6
+    ) -> _Array:
+        """The state at rest at ``q0`` with the valves closed, holding the arm against
+        gravity and ``torque``; the lower chamber of each cylinder at ``low_pressure``.
+
+        Parameters
+        ----------
+        q0 : array_like, shape (3,) [rad]
+        torque : array_like, shape (3,) [N m], optional
+            Disturbance torque to hold (zero by default).
+        low_pressure : float, default 1e6 [Pa]
+
+        Returns
+        -------
+        ndarray, shape (15,)
+
+        Raises
+        ------
+        ModelError
+            If ``q0`` is outside the joint limits or a holding pressure is outside
+            ``[return, supply]``.
+        """
+
+    @property
+    def initial_state(self) -> _Array:
+        """The scenario's initial state (what :func:`run` starts from), shape (15,)."""
+
+    def cylinder_kinematics(self, q: _Vec3) -> CylinderKinematics:
+        """Cylinder extension, moment arm and its derivative at ``q``; see
+        :func:`cylinder_kinematics`."""
+
+    def with_payload_mass(self, payload_mass: float) -> Plant:
+        """The same plant with another true payload mass [kg] (0 ..= 1000)."""
+
+    @property
+    def payload_mass(self) -> float:
+        """True payload mass ``mL`` [kg]."""
+
+    @property
+    def model(self) -> Model:
+        """The arm."""
+
+    @property
+    def has_valve_lag(self) -> bool:
+        """Whether the spool is a state (first-order valve lag on)."""
+
+    @property
+    def input_saturation(self) -> float:
+        """Valve command saturation [V]."""
+
+class CylinderKinematics(TypedDict):
+    """The result of :func:`cylinder_kinematics` (stubs only; at run time a ``dict``)."""
+
+    extension: _Array
+    moment_arm: _Array
+    moment_arm_derivative: _Array
+
+def cylinder_kinematics(plant_or_scenario: Plant | _Scenario, q: _Vec3) -> CylinderKinematics:
+    """Cylinder kinematics (5): the extension ``xL(q)``, moment arm ``J = dxL/dq`` and its
+    derivative ``dJ/dq`` of each cylinder.
+
+    Parameters
+    ----------
+    plant_or_scenario : Plant, or a scenario argument as for :func:`run`
+        Where the cylinder geometry comes from (``None``: the default hydraulics).
+    q : array_like, shape (3,) [rad]
+
+    Returns
+    -------
+    dict of ndarray
+        ``extension`` (3,) [m] (0 at full retraction), ``moment_arm`` (3,) [m/rad] (the rod
+        force ``F`` gives the joint torque ``J F``), ``moment_arm_derivative`` (3,) [m/rad^2].
+    """
+
+def plant_derivative(
+    x: _Vec3, u: _Vec3, disturbance: _Vec3, scenario: Plant | _Scenario = None, t: float = 0.0
+) -> _Array:
+    """``x' = f(t, x, u, T)`` of a scenario's plant; see :meth:`Plant.derivative`.
+
+    Builds the plant on each call: in a loop, build a :class:`Plant` once and call its
+    ``derivative``.
+
+    Parameters
+    ----------
+    x : array_like, shape (15,)
+    u : array_like, shape (3,) [V]
+    disturbance : array_like, shape (3,) [N m]
+    scenario : Plant or a scenario argument, default None
+    t : float, default 0.0 [s]
+
+    Returns
+    -------
+    ndarray, shape (15,)
+    """
+
+# --- the controller ---------------------------------------------------------------------------
+
+@final
+class Controller:
+    """A controller of a scenario on its own (hardware in the loop, another simulator).
+
+    Built on the scenario's model of the plant (its arm and the controller's hydraulics,
+    ``controller_model``), with the scenario's sample time and gains. Keeps its state
+    (estimate, covariance, filters, integrators) between steps; call :meth:`step` every
+    ``sample_time`` seconds.
+
+    Parameters
+    ----------
+    scenario : None, str, os.PathLike or dict, default None
+        As for :func:`run`.
+    kind : {"diarc", "direct_arc", "robust", "pid"}, optional
+        Overrides ``controller.kind``.
+    overrides, **settings
+        As for :func:`run`.
+
+    Raises
+    ------
+    ScenarioError
+        If the scenario or ``kind`` is invalid.
+    """
+
+    def __new__(
+        cls,
+        scenario: _Scenario = None,
+        kind: str | None = None,
+        *,
+        overrides: Mapping[str, Any] | None = None,
+        **settings: Any,
+    ) -> Controller: ...
+    def step(
+        self,
+        q: _Vec3,
+        q_dot: _Vec3,
+        p_cap: _Vec3,
+        p_rod: _Vec3,
+        t: float,
+        reference: Sequence[_Vec3] | None = None,
+    ) -> ControlStep:
+        """One control step.
+
+        Parameters
+        ----------
+        q : array_like, shape (3,) [rad]
+            Measured joint angles.
+        q_dot : array_like, shape (3,) [rad/s]
+            Measured joint rates.
+        p_cap, p_rod : array_like, shape (3,) [Pa]
+            Measured cap- and rod-chamber pressures.
+        t : float [s]
+            Time of the sample.
+        reference : sequence of 4 array_like of shape (3,), optional
+            ``(qd, qd_dot, qd_ddot, qd_dddot)`` [rad, rad/s, rad/s^2, rad/s^3]; by default the
+            scenario's trajectory at ``t``.
+
+        Returns
+        -------
+        ControlStep
+            ``command`` (3,) [V] and the diagnostics. A non-finite input gives a zero command
+            with ``non_finite_input`` set and leaves the state untouched; a step never raises
+            for inputs of the right shape.
+
+        Raises
+        ------
+        ValueError
+            If an argument has the wrong shape (the message names it).
+        TypeError
+            If an argument is not numeric.
+        """
+
+    def reference(self, t: float) -> tuple[_Array, _Array, _Array, _Array]:
+        """The scenario's reference ``(qd, qd_dot, qd_ddot, qd_dddot)`` at ``t`` [s], each (3,)."""
+
+    def reset(self) -> None:
+        """Return to the initial state (estimates, covariance, filters, integrators)."""
+
+    def copy(self) -> Controller:
+        """An independent copy with the same state (to fork a run)."""
+
+    def __copy__(self) -> Controller: ...
+    def __deepcopy__(self, memo: Any) -> Controller: ...
+    @property
+    def kind(self) -> str:
+        """``"diarc"``, ``"direct_arc"``, ``"robust"`` or ``"pid"``."""
+
+    @property
+    def sample_time(self) -> float:
+        """The sample period ``Ts`` [s] the controller was designed for."""
+
+    @property
+    def steps(self) -> int:
+        """Steps taken since construction or the last :meth:`reset`."""
+
+    @property
+    def scenario(self) -> dict[str, Any]:
+        """The complete scenario the controller was built from."""
+
+@final
+class ControlStep:
+    """The result of :meth:`Controller.step` (frozen). Each array attribute is a new array."""
+
+    @property
+    def t(self) -> float:
+        """Time of the step [s]."""
+
+    @property
+    def qd(self) -> _Array:
+        """Desired joint angles used, shape (3,) [rad]."""
+
+    @property
+    def command(self) -> _Array:
+        """Valve command ``u``, saturated, shape (3,) [V]."""
+
+    @property
+    def command_unsaturated(self) -> _Array:
+        """Valve command before saturation, shape (3,) [V]."""
+
+    @property
+    def z1(self) -> _Array:
+        """Tracking error ``z1 = q - qd``, shape (3,) [rad]."""
+
+    @property
+    def z2(self) -> _Array:
+        """``z2 = q' - qr'`` (13), shape (3,) [rad/s]."""
+
+    @property
+    def z3(self) -> _Array:
+        """``z3 = PL - PLd``, shape (3,) [N]."""
+
+    @property
+    def pld(self) -> _Array:
+        """Desired load force ``PLd`` (14), shape (3,) [N]."""
+
+    @property
+    def pld_robust(self) -> _Array:
+        """Robust part of ``PLd``, shape (3,) [N]."""
+
+    @property
+    def qld(self) -> _Array:
+        """Desired load flow ``QLd`` (29), shape (3,) [m^2/s]."""
+
+    @property
+    def qld_robust(self) -> _Array:
+        """Robust part of ``QLd``, shape (3,) [m^2/s]."""
+
+    @property
+    def theta_hat(self) -> _Array:
+        """Parameter estimate ``[mL (kg), Tn1, Tn2, Tn3 (N m)]`` in use, shape (4,)."""
+
+    @property
+    def theta_hat_rate(self) -> _Array:
+        """Its rate, shape (4,) [kg/s, N m/s]."""
+
+    @property
+    def gamma_min_eigenvalue(self) -> float:
+        """Smallest eigenvalue of the adaptation gain / covariance."""
+
+    @property
+    def gamma_max_eigenvalue(self) -> float:
+        """Largest eigenvalue of the adaptation gain / covariance."""
+
+    @property
+    def resets(self) -> int:
+        """Covariance resets so far."""
+
+    @property
+    def saturated(self) -> bool:
+        """Whether a valve command hit the saturation."""
+
+    @property
+    def projection_active(self) -> bool:
+        """Whether the parameter projection (11) acted."""
+
+    @property
+    def rate_limited(self) -> bool:
+        """Whether the rate limit (12) acted."""
+
+    @property
+    def non_finite_input(self) -> bool:
+        """Whether the input had a NaN or infinity (the command is then 0)."""
+
+    def to_dict(self) -> dict[str, Any]:
+        """Every attribute above as a dict."""

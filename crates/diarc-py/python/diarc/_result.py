@@ -218,7 +218,7 @@ class Result:
             If pandas is not installed (``pip install pandas``).
         """
         try:
-            import pandas as pd
+            import pandas as pd  # type: ignore[import-untyped,unused-ignore]
         except ImportError as e:  # pragma: no cover - depends on the environment
             raise ImportError(
                 "Result.to_pandas() needs pandas, an optional dependency: pip install pandas"
