@@ -27,6 +27,7 @@ pub(crate) fn resolve(
     overrides: Option<&Bound<'_, PyDict>>,
     settings: Option<&Bound<'_, PyDict>>,
 ) -> PyResult<Scenario> {
+    let scenario = scenario.filter(|s| !s.is_none());
     let py = match scenario {
         Some(s) => s.py(),
         None => match overrides.or(settings) {
