@@ -107,9 +107,17 @@ pub(crate) fn scenario_error(py: Python<'_>, message: &str, field: Option<&str>)
 /// divergence or a stopped run `diarc.SimulationError` (with `time`, `quantity`, `value`;
 /// `result` is `None` here: the run functions attach it).
 pub(crate) fn sim_error(py: Python<'_>, error: &SimError) -> PyErr {
-    let message = error.to_string();
+    let mut message = error.to_string();
+    if let Some(rest) = message.strip_prefix("--set ") {
+        message = format!("override {rest}");
+    }
     match error {
-        SimError::Model(e) => scenario_error(py, &message, field_of(e)),
+        // "initial.p_cap[boom] (holding force 48426.6 N)" names the field "initial.p_cap[boom]".
+        SimError::Model(e) => scenario_error(
+            py,
+            &message,
+            field_of(e).map(|f| f.split(" (").next().unwrap_or(f)),
+        ),
         SimError::Parse { location, .. } => scenario_error(
             py,
             &message,
