@@ -61,11 +61,7 @@ fn diarc_tracks_and_identifies_with_parametric_uncertainty_only() {
         m.theta_hat_final[0]
     );
     for e in &rel[1..] {
-        assert!(
-            e.abs() <= 0.02,
-            "torque estimates {:?}",
-            m.theta_hat_final
-        );
+        assert!(e.abs() <= 0.02, "torque estimates {:?}", m.theta_hat_final);
     }
 }
 

@@ -21,8 +21,10 @@ pub struct GradientSettings {
 
 impl Default for GradientSettings {
     fn default() -> Self {
+        // Tuned on paper-constant: a sweep from diag(1, 10, 10, 10) to diag(200, 2e4, 2e4, 2e4)
+        // gave the smallest max |z1| here; larger gains make the estimates wander to the bounds.
         Self {
-            gamma: [200.0, 2000.0, 2000.0, 2000.0],
+            gamma: [5.0, 50.0, 50.0, 50.0],
         }
     }
 }

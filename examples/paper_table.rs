@@ -1,0 +1,104 @@
+//! Prints the paper-reproduction tables of the README: every controller on `paper-constant`
+//! and on `paper-gaussian` over several seeds, and the DIARC sample-time margin.
+//! Run: `cargo run --release --example paper_table`.
+
+use ::diarc::sim::{RunResult, Scenario, Simulation};
+
+fn run(name: &str, overrides: &[(&str, String)]) -> RunResult {
+    let mut s = Scenario::builtin(name).expect("built-in scenario");
+    // Hold a pressure at its bound (cavitation floor / relief) instead of stopping the run,
+    // so every controller's whole run is compared; the PID reaches the floor (see README).
+    s.numerics.stop_at_pressure_bound = false;
+    s.apply_overrides(overrides.iter().map(|(k, v)| (*k, v.as_str())))
+        .expect("valid override");
+    Simulation::new(s)
+        .expect("valid scenario")
+        .run_scenario(&mut ())
+        .expect("controller builds")
+}
+
+fn mrad(v: [f64; 3]) -> String {
+    format!("{:.2} / {:.2} / {:.2}", v[0] * 1e3, v[1] * 1e3, v[2] * 1e3)
+}
+
+fn row(label: &str, r: &RunResult) {
+    let m = &r.metrics;
+    let rel = m.theta_error_relative_final;
+    let since = m
+        .theta_within_5pct_since
+        .map(|s| s.map_or("never".to_string(), |t| format!("{t:.2}")));
+    println!(
+        "| {label} | {} | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} | {} | {} |",
+        mrad(m.max_abs_z1),
+        mrad(m.max_abs_z1_last_second),
+        mrad(m.rms_z1),
+        m.max_abs_u[0],
+        m.max_abs_u[1],
+        m.max_abs_u[2],
+        m.saturated_fraction_any,
+        if adaptive {
+            format!(
+                "{:.1} / {:.1} / {:.1} / {:.1}",
+                rel[0] * 100.0,
+                rel[1] * 100.0,
+                rel[2] * 100.0,
+                rel[3] * 100.0
+            )
+        } else {
+            "n/a (no estimate)".to_string()
+        },
+        if adaptive {
+            since.join(" / ")
+        } else {
+            "n/a".to_string()
+        },
+        r.outcome,
+    );
+}
+
+fn main() {
+    println!(
+        "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | outcome |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    for kind in ["diarc", "direct_arc", "robust", "pid"] {
+        row(
+            &format!("paper-constant, {kind}"),
+            &run("paper-constant", &[("controller.kind", kind.to_string())]),
+        );
+    }
+    for kind in ["diarc", "direct_arc", "robust", "pid"] {
+        for seed in 1..=4 {
+            let o = [
+                ("controller.kind", kind.to_string()),
+                ("disturbance.seed", seed.to_string()),
+            ];
+            row(
+                &format!("paper-gaussian seed {seed}, {kind}"),
+                &run("paper-gaussian", &o),
+            );
+        }
+    }
+    println!();
+    println!(
+        "| DIARC sample time | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | max abs u (V) | saturated | outcome |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- |");
+    for ts in ["1e-3", "2e-3", "3e-3", "4e-3", "4.5e-3", "5e-3", "6e-3"] {
+        let r = run(
+            "paper-constant",
+            &[("controller.sample_time", ts.to_string())],
+        );
+        let m = &r.metrics;
+        println!(
+            "| {ts} s | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} |",
+            mrad(m.max_abs_z1),
+            mrad(m.max_abs_z1_last_second),
+            m.max_abs_u[0],
+            m.max_abs_u[1],
+            m.max_abs_u[2],
+            m.saturated_fraction_any,
+            r.outcome
+        );
+    }
+}
