@@ -22,6 +22,7 @@ fn mrad(v: [f64; 3]) -> String {
 }
 
 fn row(label: &str, r: &RunResult) {
+    let adaptive = !(label.ends_with("robust") || label.ends_with("pid"));
     let m = &r.metrics;
     let rel = m.theta_error_relative_final;
     let since = m
