@@ -1,6 +1,7 @@
 //! Prints the paper-reproduction tables of the README: every controller on `paper-constant`
-//! and on `paper-gaussian` over several seeds, and the DIARC sample-time margin.
-//! Run: `cargo run --release --example paper_table`.
+//! and on `paper-gaussian` over several seeds, and the DIARC sample-time margin; with the
+//! argument `robust`, every controller on the `robust-*` scenarios.
+//! Run: `cargo run --release --example paper_table [robust]`.
 
 use ::diarc::sim::{RunResult, Scenario, Simulation};
 
@@ -58,6 +59,10 @@ fn row(label: &str, r: &RunResult) {
 }
 
 fn main() {
+    if std::env::args().nth(1).as_deref() == Some("robust") {
+        robust_table();
+        return;
+    }
     println!(
         "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | outcome |"
     );
@@ -101,5 +106,27 @@ fn main() {
             m.saturated_fraction_any,
             r.outcome
         );
+    }
+}
+
+fn header() {
+    println!(
+        "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | outcome |"
+    );
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+}
+
+fn robust_table() {
+    header();
+    for name in Scenario::builtin_names()
+        .iter()
+        .filter(|n| n.starts_with("robust-"))
+    {
+        for kind in ["diarc", "direct_arc", "robust", "pid"] {
+            row(
+                &format!("{name}, {kind}"),
+                &run(name, &[("controller.kind", kind.to_string())]),
+            );
+        }
     }
 }

@@ -1,11 +1,13 @@
-//! Built-in scenarios, embedded in the binary: `paper-constant` (the default) and
-//! `paper-gaussian`.
+//! Built-in scenarios, embedded in the binary: `paper-constant` (the default),
+//! `paper-gaussian`, and the `robust-*` family that breaks one assumption of the design model
+//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload change,
+//! sensor noise).
 
 use super::Scenario;
 use crate::error::SimError;
 
 /// Name and TOML text of each built-in scenario.
-const BUILTINS: [(&str, &str); 2] = [
+const BUILTINS: [(&str, &str); 9] = [
     (
         "paper-constant",
         include_str!("../../scenarios/paper-constant.toml"),
@@ -14,11 +16,39 @@ const BUILTINS: [(&str, &str); 2] = [
         "paper-gaussian",
         include_str!("../../scenarios/paper-gaussian.toml"),
     ),
+    (
+        "robust-valve-lag",
+        include_str!("../../scenarios/robust-valve-lag.toml"),
+    ),
+    (
+        "robust-deadband",
+        include_str!("../../scenarios/robust-deadband.toml"),
+    ),
+    (
+        "robust-friction",
+        include_str!("../../scenarios/robust-friction.toml"),
+    ),
+    (
+        "robust-leakage",
+        include_str!("../../scenarios/robust-leakage.toml"),
+    ),
+    (
+        "robust-bulk-modulus",
+        include_str!("../../scenarios/robust-bulk-modulus.toml"),
+    ),
+    (
+        "robust-payload-change",
+        include_str!("../../scenarios/robust-payload-change.toml"),
+    ),
+    (
+        "robust-sensor-noise",
+        include_str!("../../scenarios/robust-sensor-noise.toml"),
+    ),
 ];
 
 impl Scenario {
     /// The names of the built-in scenarios (the first is the default).
-    pub fn builtin_names() -> [&'static str; 2] {
+    pub fn builtin_names() -> [&'static str; 9] {
         BUILTINS.map(|(name, _)| name)
     }
 
