@@ -1,9 +1,6 @@
 //! Zero heap allocations on the control step and the plant derivative, counted by a global
 //! allocator of this test binary (its own process, so nothing else counts).
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use ::diarc::core::JointVector;
 use ::diarc::core::control::{
     Controller, ControllerKind, ControllerSettings, Measurement, Trajectory,
@@ -11,32 +8,12 @@ use ::diarc::core::control::{
 use ::diarc::core::plant::{Plant, PlantState};
 use ::diarc::sim::integrator::rk4_step;
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+#[path = "common/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::{Counting, allocations};
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
-
-fn allocations() -> u64 {
-    ALLOCATIONS.with(|c| c.get())
-}
 
 /// Run the closed loop for `steps` control periods and return the allocations counted.
 fn closed_loop_allocations(kind: ControllerKind, warm_up: usize, steps: usize) -> u64 {

@@ -2,30 +2,11 @@
 //! times (setup, the record's one preallocation) whatever its length, logging on or off.
 //! Counted by a global allocator of this test binary.
 
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-
 use ::diarc::sim::{Outcome, Scenario, Simulation};
 
-struct Counting;
-
-thread_local! {
-    static ALLOCATIONS: Cell<u64> = const { Cell::new(0) };
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.alloc(layout) }
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        unsafe { System.dealloc(ptr, layout) }
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.with(|c| c.set(c.get() + 1));
-        unsafe { System.realloc(ptr, layout, new_size) }
-    }
-}
+#[path = "common/counting_allocator.rs"]
+mod counting_allocator;
+use counting_allocator::{Counting, allocations};
 
 #[global_allocator]
 static GLOBAL: Counting = Counting;
@@ -36,9 +17,9 @@ fn run_allocations(duration: &str, logging: &str, scenario: &str) -> u64 {
         .unwrap();
     let sim = Simulation::new(s).unwrap();
     let mut controller = sim.controller().unwrap();
-    let before = ALLOCATIONS.with(|c| c.get());
+    let before = allocations();
     let r = sim.run(&mut controller);
-    let after = ALLOCATIONS.with(|c| c.get());
+    let after = allocations();
     assert_eq!(r.outcome, Outcome::Completed);
     after - before
 }
