@@ -33,3 +33,4 @@ pip install --quiet --no-deps --force-reinstall "$root/crates/diarc-py"
 
 step "pytest"
 python -m pytest -q "$root/tests/python"
+step "example notebook (headless)" && MPLBACKEND=Agg python -c 'import sys, nbformat, nbclient; nb = nbformat.read(sys.argv[1], as_version=4); nbclient.NotebookClient(nb, timeout=600, kernel_name="python3", resources={"metadata": {"path": "examples"}}).execute(); print("executed", sys.argv[1])' "$root/examples/paper_reproduction.ipynb"

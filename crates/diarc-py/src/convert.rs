@@ -26,8 +26,11 @@ pub(crate) fn vec3(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<Vector3<f64>>
 /// Read argument `name` as a vector of shape `(N,)` (see [`vec3`] for what is accepted).
 pub(crate) fn vector<const N: usize>(obj: &Bound<'_, PyAny>, name: &str) -> PyResult<[f64; N]> {
     if let Ok(array) = obj.cast::<PyArray1<f64>>() {
-        let array = array.try_readonly()?;
-        let view = array.as_array();
+        // SAFETY: the GIL is held and the N values are copied out at once; no Rust code of
+        // this module keeps a mutable borrow of a NumPy array across calls, so nothing can
+        // write to the array while it is read (rust-numpy's dynamic borrow tracking would
+        // cost more than the whole model call).
+        let view = unsafe { array.as_array() };
         return match view.len() {
             n if n == N => Ok(std::array::from_fn(|i| view[i])),
             n => Err(shape_error(name, &[N], &[n])),
@@ -144,10 +147,14 @@ fn row_major(m: &Matrix3<f64>) -> [f64; 9] {
 
 /// A 3x3 matrix as a C-contiguous float64 array of shape `(3, 3)`.
 pub(crate) fn mat3_to_py<'py>(py: Python<'py>, m: &Matrix3<f64>) -> Bound<'py, PyArray2<f64>> {
-    let array = new_array(py, &[3, 3], &row_major(m));
-    array
-        .cast_into::<PyArray2<f64>>()
-        .expect("a (3, 3) array is two-dimensional")
+    let data = row_major(m);
+    // SAFETY: as in `new_array`: a fresh C-contiguous (3, 3) float64 array, fully written
+    // before Python sees it.
+    unsafe {
+        let array = PyArray2::<f64>::new(py, [3, 3], false);
+        std::ptr::copy_nonoverlapping(data.as_ptr(), array.data(), 9);
+        array
+    }
 }
 
 /// Three 3x3 matrices stacked as a C-contiguous float64 array of shape `(3, 3, 3)`:

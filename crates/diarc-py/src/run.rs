@@ -17,6 +17,8 @@ use crate::scenario::{resolve, to_dict};
 
 type JointSignal = fn(&diarc_sim::Sample) -> JointVector;
 type ParamSignal = fn(&diarc_sim::Sample) -> ParamVector;
+type ScalarSignal = fn(&diarc_sim::Sample) -> f64;
+type FlagSignal = fn(&diarc_sim::Sample) -> bool;
 
 /// The (T, 3) signals of a result, by name.
 const JOINT_SIGNALS: [(&str, JointSignal); 15] = [
@@ -45,7 +47,7 @@ const PARAM_SIGNALS: [(&str, ParamSignal); 3] = [
 ];
 
 /// The (T,) float signals.
-const SCALAR_SIGNALS: [(&str, fn(&diarc_sim::Sample) -> f64); 3] = [
+const SCALAR_SIGNALS: [(&str, ScalarSignal); 3] = [
     ("t", |s| s.t),
     ("gamma_min_eigenvalue", |s| {
         s.diagnostics.gamma_min_eigenvalue
@@ -56,7 +58,7 @@ const SCALAR_SIGNALS: [(&str, fn(&diarc_sim::Sample) -> f64); 3] = [
 ];
 
 /// The (T,) boolean signals.
-const FLAG_SIGNALS: [(&str, fn(&diarc_sim::Sample) -> bool); 4] = [
+const FLAG_SIGNALS: [(&str, FlagSignal); 4] = [
     ("saturated", |s| s.diagnostics.saturated),
     ("projection_active", |s| s.diagnostics.projection_active),
     ("rate_limited", |s| s.diagnostics.rate_limited),
