@@ -146,7 +146,7 @@ pub fn coriolis_matrix<T: Scalar>(
 
 /// The gravity torque `G(q) = Gc + mL GL` (N m): the torque that holds the arm still.
 pub fn gravity_torque<T: Scalar>(model: &ArmModel, q: &Vector3<T>, payload_mass: T) -> Vector3<T> {
-    let kin = forward_kinematics(model, q);
+    let kin = super::kinematics::position_kinematics(model, q);
     let jp = super::kinematics::payload_jacobian(model, &kin);
     link_gravity(model, &kin) + payload_gravity(model, &jp) * payload_mass
 }

@@ -3,7 +3,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
-use super::model::ArmModel;
+use super::model::{ArmModel, JointFrame};
 use crate::scalar::Scalar;
 
 /// Positions and orientations of every body at one configuration `q` (rad), base frame.
@@ -23,19 +23,6 @@ pub struct ArmKinematics<T: Scalar> {
     pub payload: Vector3<T>,
 }
 
-/// Rotation by `angle` (rad) about the unit `axis` (Rodrigues' formula,
-/// `R = c I + s [a]x + (1 - c) a a^T`).
-#[inline(always)]
-fn axis_angle<T: Scalar>(axis: &Vector3<T>, angle: T) -> Matrix3<T> {
-    let (s, c) = angle.sin_cos();
-    let k = axis.cross_matrix() * s;
-    let mut r = axis * axis.transpose() * (T::one() - c) + k;
-    r[(0, 0)] += c;
-    r[(1, 1)] += c;
-    r[(2, 2)] += c;
-    r
-}
-
 /// `R I R^T` (kg m^2) for a symmetric `I`: the upper triangle of `(R I) R^T`, mirrored.
 #[inline(always)]
 fn rotate_inertia<T: Scalar>(r: &Matrix3<T>, inertia: &Matrix3<f64>) -> Matrix3<T> {
@@ -53,37 +40,83 @@ fn rotate_inertia<T: Scalar>(r: &Matrix3<T>, inertia: &Matrix3<f64>) -> Matrix3<
 
 /// Forward kinematics at joint angles `q` (rad).
 pub fn forward_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKinematics<T> {
-    let mut rotation = [Matrix3::identity(); 3];
-    let mut origin = [Vector3::zeros(); 3];
-    let mut axis = [Vector3::zeros(); 3];
-    let mut com = [Vector3::zeros(); 3];
-    let mut inertia_world = [Matrix3::zeros(); 3];
-    let mut r_prev: Matrix3<T> = Matrix3::identity();
-    let mut p_prev: Vector3<T> = Vector3::zeros();
-    for (i, joint) in model.joints.iter().enumerate() {
-        let r0: Matrix3<T> = joint.origin_rotation.map(T::c);
-        let local_axis: Vector3<T> = joint.axis.map(T::c);
-        let o = p_prev + r_prev * joint.origin_translation.map(T::c);
-        let r_fixed = r_prev * r0;
-        let r = r_fixed * axis_angle(&local_axis, q[i]);
-        axis[i] = r_fixed * local_axis;
-        origin[i] = o;
-        rotation[i] = r;
-        com[i] = o + r * joint.link.com.map(T::c);
-        inertia_world[i] = rotate_inertia(&r, &joint.link.inertia);
-        r_prev = r;
-        p_prev = o;
+    chain_kinematics::<T, true>(model, q)
+}
+
+/// Forward kinematics without the world inertias (left zero): enough for gravity and Jacobians.
+pub(crate) fn position_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKinematics<T> {
+    chain_kinematics::<T, false>(model, q)
+}
+
+/// Kinematics from the model's cached frame constants, or (if a joint's public data was
+/// changed since the model was built) from freshly computed ones.
+#[inline(always)]
+fn chain_kinematics<T: Scalar, const INERTIA: bool>(
+    model: &ArmModel,
+    q: &Vector3<T>,
+) -> ArmKinematics<T> {
+    if model.frames_current() {
+        chain_walk::<T, INERTIA>(model, &model.frames, q)
+    } else {
+        stale_chain_kinematics::<T, INERTIA>(model, q)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn stale_chain_kinematics<T: Scalar, const INERTIA: bool>(
+    model: &ArmModel,
+    q: &Vector3<T>,
+) -> ArmKinematics<T> {
+    chain_walk::<T, INERTIA>(model, &JointFrame::for_joints(&model.joints), q)
+}
+
+/// The chain walk. Each joint's rotation relative to its parent is
+/// `R0 Rot(a, q) = R0 + sin q (R0 [a]x) + (1 - cos q) (R0 [a]x^2)` (Rodrigues, unit `a`) from
+/// the [`JointFrame`] constants; the base frame is the identity, so joint 0 needs no product.
+#[inline(always)]
+fn chain_walk<T: Scalar, const INERTIA: bool>(
+    model: &ArmModel,
+    frames: &[JointFrame; 3],
+    q: &Vector3<T>,
+) -> ArmKinematics<T> {
+    let mut kin = ArmKinematics {
+        rotation: [Matrix3::zeros(); 3],
+        origin: [Vector3::zeros(); 3],
+        axis: [Vector3::zeros(); 3],
+        com: [Vector3::zeros(); 3],
+        inertia_world: [Matrix3::zeros(); 3],
+        payload: Vector3::zeros(),
+    };
+    for i in 0..3 {
+        let (joint, frame) = (&model.joints[i], &frames[i]);
+        let (s, c) = q[i].sin_cos();
+        let v = T::one() - c;
+        let local: Matrix3<T> = Matrix3::from_fn(|r, k| {
+            T::c(frame.rotation[(r, k)])
+                + T::c(frame.sin_part[(r, k)]) * s
+                + T::c(frame.versine_part[(r, k)]) * v
+        });
+        let t: Vector3<T> = joint.origin_translation.map(T::c);
+        let a: Vector3<T> = frame.parent_axis.map(T::c);
+        if i == 0 {
+            kin.origin[0] = t;
+            kin.axis[0] = a;
+            kin.rotation[0] = local;
+        } else {
+            let rp = kin.rotation[i - 1];
+            kin.origin[i] = kin.origin[i - 1] + rp * t;
+            kin.axis[i] = rp * a;
+            kin.rotation[i] = rp * local;
+        }
+        kin.com[i] = kin.origin[i] + kin.rotation[i] * joint.link.com.map(T::c);
+        if INERTIA {
+            kin.inertia_world[i] = rotate_inertia(&kin.rotation[i], &joint.link.inertia);
+        }
     }
     let carrier = model.payload.joint;
-    let payload = origin[carrier] + rotation[carrier] * model.payload.offset.map(T::c);
-    ArmKinematics {
-        rotation,
-        origin,
-        axis,
-        com,
-        inertia_world,
-        payload,
-    }
+    kin.payload = kin.origin[carrier] + kin.rotation[carrier] * model.payload.offset.map(T::c);
+    kin
 }
 
 /// Linear-velocity Jacobian (3 x 3, m/rad) of a point `p` rigidly carried by joint `carrier`:

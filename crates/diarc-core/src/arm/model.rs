@@ -54,10 +54,46 @@ pub struct PayloadFrame {
     pub offset: Vector3<f64>,
 }
 
+/// Constants of one joint frame derived from its `origin_rotation` `R0` and unit `axis` `a`,
+/// so that `R0 Rot(a, q) = R0 + sin q (R0 [a]x) + (1 - cos q) (R0 [a]x^2)` (Rodrigues).
+/// Kept with the source data so a mutated joint is detected and recomputed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct JointFrame {
+    /// `R0` (copy, for the staleness check and the formula).
+    pub rotation: Matrix3<f64>,
+    /// `a` (copy, for the staleness check).
+    pub axis: Vector3<f64>,
+    /// `R0 [a]x`.
+    pub sin_part: Matrix3<f64>,
+    /// `R0 [a]x^2`.
+    pub versine_part: Matrix3<f64>,
+    /// `R0 a`: the axis in the parent frame.
+    pub parent_axis: Vector3<f64>,
+}
+
+impl JointFrame {
+    pub(crate) fn new(joint: &ArmJoint) -> Self {
+        let k = joint.axis.cross_matrix();
+        let r0 = joint.origin_rotation;
+        Self {
+            rotation: r0,
+            axis: joint.axis,
+            sin_part: r0 * k,
+            versine_part: r0 * (k * k),
+            parent_axis: r0 * joint.axis,
+        }
+    }
+
+    /// The three frames of a chain.
+    pub(crate) fn for_joints(joints: &[ArmJoint; 3]) -> [Self; 3] {
+        [0, 1, 2].map(|i| Self::new(&joints[i]))
+    }
+}
+
 /// A validated serial arm of three revolute joints, with a point payload frame.
 ///
 /// Build it with [`ArmModel::from_urdf_str`] or [`ArmModel::default_arm`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Clone, PartialEq)]
 pub struct ArmModel {
     /// The URDF robot name.
     pub name: String,
@@ -69,6 +105,20 @@ pub struct ArmModel {
     pub payload: PayloadFrame,
     /// Gravity acceleration vector in the base frame (m/s^2), `[0, 0, -9.81]` by default.
     pub gravity: Vector3<f64>,
+    /// Derived joint-frame constants for the kinematics (checked against `joints` on use).
+    pub(crate) frames: [JointFrame; 3],
+}
+
+impl std::fmt::Debug for ArmModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ArmModel")
+            .field("name", &self.name)
+            .field("base_link", &self.base_link)
+            .field("joints", &self.joints)
+            .field("payload", &self.payload)
+            .field("gravity", &self.gravity)
+            .finish_non_exhaustive()
+    }
 }
 
 impl ArmModel {
@@ -100,6 +150,15 @@ impl ArmModel {
     /// Total mass of the moving links (kg), payload excluded.
     pub fn link_mass(&self) -> f64 {
         self.joints.iter().map(|j| j.link.mass).sum()
+    }
+
+    /// Whether the cached frame constants still match the joints' public data.
+    #[inline(always)]
+    pub(crate) fn frames_current(&self) -> bool {
+        self.frames
+            .iter()
+            .zip(&self.joints)
+            .all(|(f, j)| f.rotation == j.origin_rotation && f.axis == j.axis)
     }
 
     /// Set the gravity vector (m/s^2) in the base frame.

@@ -281,9 +281,10 @@ impl ArmModel {
         Ok(ArmModel {
             name: robot.name.clone(),
             base_link: tree.root_name(&robot).to_string(),
-            joints,
             payload,
             gravity: Vector3::new(0.0, 0.0, -9.81),
+            frames: super::model::JointFrame::for_joints(&joints),
+            joints,
         })
     }
 }
