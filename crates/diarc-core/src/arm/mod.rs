@@ -25,6 +25,7 @@ pub use dynamics::{
 pub use kinematics::{ArmKinematics, forward_kinematics, payload_jacobian, point_velocity};
 pub use model::{ArmJoint, ArmModel, DEFAULT_ARM_URDF, LinkInertia, PayloadFrame};
 pub use payload::{PayloadSplit, payload_split};
+pub(crate) use payload::{coriolis_split, payload_split_with_kinematics};
 
 #[cfg(test)]
 mod dynamics_tests;

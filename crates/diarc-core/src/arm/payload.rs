@@ -7,7 +7,7 @@ use super::dynamics::{
     link_coriolis, link_gravity, link_mass_matrix, payload_coriolis, payload_gravity,
     payload_mass_matrix,
 };
-use super::kinematics::{forward_kinematics, velocity_kinematics};
+use super::kinematics::{ArmKinematics, forward_kinematics, velocity_kinematics};
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
@@ -49,14 +49,34 @@ pub fn payload_split<T: Scalar>(
     q: &Vector3<T>,
     qd: &Vector3<T>,
 ) -> PayloadSplit<T> {
+    payload_split_with_kinematics(model, q, qd).0
+}
+
+/// `(Cc, CL)` at the kinematics `kin` and joint rates `qd` (rad/s): both linear in `qd`.
+pub(crate) fn coriolis_split<T: Scalar>(
+    model: &ArmModel,
+    kin: &ArmKinematics<T>,
+    qd: &Vector3<T>,
+) -> (Matrix3<T>, Matrix3<T>) {
+    let vk = velocity_kinematics(model, kin, qd);
+    (link_coriolis(model, kin, &vk), payload_coriolis(&vk))
+}
+
+/// [`payload_split`] and the forward kinematics it was computed from.
+pub(crate) fn payload_split_with_kinematics<T: Scalar>(
+    model: &ArmModel,
+    q: &Vector3<T>,
+    qd: &Vector3<T>,
+) -> (PayloadSplit<T>, ArmKinematics<T>) {
     let kin = forward_kinematics(model, q);
     let vk = velocity_kinematics(model, &kin, qd);
-    PayloadSplit {
+    let split = PayloadSplit {
         mc: link_mass_matrix(model, &kin, &vk.jv),
         ml: payload_mass_matrix(&vk.jp),
         cc: link_coriolis(model, &kin, &vk),
         cl: payload_coriolis(&vk),
         gc: link_gravity(model, &kin),
         gl: payload_gravity(model, &vk.jp),
-    }
+    };
+    (split, kin)
 }

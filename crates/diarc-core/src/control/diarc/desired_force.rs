@@ -8,7 +8,11 @@
 use nalgebra::{Vector3, Vector4};
 
 use super::gains::DiarcGains;
-use crate::arm::{ArmModel, PayloadSplit, payload_split};
+use num_dual::Dual64;
+
+#[cfg(test)]
+use crate::arm::payload_split;
+use crate::arm::{ArmKinematics, ArmModel, PayloadSplit, coriolis_split};
 use crate::hydraulics::{CylinderGeometry, moment_arms};
 use crate::scalar::Scalar;
 
@@ -46,26 +50,62 @@ pub(crate) struct StepOne<T: Scalar> {
 /// arm's 0.115 m, it only keeps a wild measurement from dividing by zero.
 const MIN_MOMENT_ARM: f64 = 1e-3;
 
-/// Evaluate step 1, (13)-(15) with the robust term of (18).
+/// Evaluate step 1, (13)-(15) with the robust term of (18), the model at `(q, q')` included
+/// in the pass (the reference the controller's [`step_one_split_seed`] is tested against).
+#[cfg(test)]
 pub(crate) fn step_one<T: Scalar>(
     arm: &ArmModel,
     geometry: &[CylinderGeometry; 3],
     gains: &DiarcGains,
     x: &StepOneInputs<T>,
 ) -> StepOne<T> {
+    let split = payload_split(arm, &x.q, &x.q_dot);
+    step_one_with_split(geometry, gains, x, split, |_| Vector3::zeros())
+}
+
+/// Step 1 in one dual pass whose model `split` was evaluated with the `q'` seed zeroed (so its
+/// real parts can be used before `q''^` is known): the missing `q'` direction of `C(q, q') qr'`
+/// is `C(q, q'') qr'` since `C` is linear in `q'`; `c_rate` is that `C(q, q''^)` (kg m^2/s) at
+/// `theta1^`, `kin` the real kinematics at `q`. Exactly [`step_one`]'s result along the same
+/// seeds (property-tested).
+pub(crate) fn step_one_split_seed(
+    arm: &ArmModel,
+    geometry: &[CylinderGeometry; 3],
+    gains: &DiarcGains,
+    x: &StepOneInputs<Dual64>,
+    split: PayloadSplit<Dual64>,
+    kin: &ArmKinematics<f64>,
+) -> StepOne<Dual64> {
+    let q_ddot = x.q_dot.map(|d| d.eps);
+    let (cc, cl) = coriolis_split(arm, kin, &q_ddot);
+    let c_rate = cc + cl * x.theta[0].re;
+    step_one_with_split(geometry, gains, x, split, |qr_dot| {
+        (c_rate * qr_dot.map(|d| d.re)).map(|v| Dual64::new(0.0, v))
+    })
+}
+
+/// Step 1 from the model `split` at `(q, q')`; `extra(qr')` (N m) is added to the model torque.
+#[inline(always)]
+fn step_one_with_split<T: Scalar>(
+    geometry: &[CylinderGeometry; 3],
+    gains: &DiarcGains,
+    x: &StepOneInputs<T>,
+    split: PayloadSplit<T>,
+    extra: impl FnOnce(&Vector3<T>) -> Vector3<T>,
+) -> StepOne<T> {
     let k1 = Vector3::from(gains.k1).map(T::c);
     let z1 = x.q - x.qd;
     let qr_dot = x.qd_dot - k1.component_mul(&z1);
     let qr_ddot = x.qd_ddot - k1.component_mul(&(x.q_dot - x.qd_dot));
     let z2 = x.q_dot - qr_dot;
-    let split = payload_split(arm, &x.q, &x.q_dot);
     let m = split.mass_matrix(x.theta[0]);
     let c = split.coriolis_matrix(x.theta[0]);
     let g = split.gravity(x.theta[0]);
     let tn = Vector3::new(x.theta[1], x.theta[2], x.theta[3]);
     let k2 = Vector3::from(gains.k2).map(T::c);
     let ks2 = Vector3::from(gains.ks2).map(T::c);
-    let model_torque = m * qr_ddot + c * qr_dot + g - tn - x.dc - k2.component_mul(&z2);
+    let model_torque =
+        m * qr_ddot + c * qr_dot + extra(&qr_dot) + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
     let j = moment_arms(geometry, &x.q).map(|v| {
         let floor = T::c(MIN_MOMENT_ARM);

@@ -25,7 +25,7 @@ use nalgebra::{Matrix3x4, Vector3, Vector4};
 use num_dual::Dual64;
 
 use self::adaptation::AdaptationReport;
-use self::desired_force::{StepOneInputs, step_one};
+use self::desired_force::{StepOneInputs, step_one_split_seed};
 use self::flow_command::{StepTwoInputs, step_two};
 use super::interface::{
     ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
@@ -33,7 +33,9 @@ use super::interface::{
 };
 use super::regression::RegressionInputs;
 use super::trajectory::Reference;
-use crate::arm::{ArmModel, determinant, payload_split};
+use crate::arm::{
+    ArmKinematics, ArmModel, PayloadSplit, determinant, payload_split_with_kinematics,
+};
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, extensions};
 use crate::{JointVector, ParamVector};
 
@@ -97,8 +99,23 @@ impl DiarcController {
             h.cylinders[i].area_cap * m.p_cap[i] - h.cylinders[i].area_rod * m.p_rod[i]
         });
 
-        // The model at the measurement, for the estimator and for q''^.
-        let split = payload_split(&self.arm, &m.q, &m.q_dot);
+        // The model at the measurement in one dual pass along q' (the q' seed is zero: the
+        // q''^ direction is added in step 1 through C's linearity in q'); its real parts serve
+        // the estimator and q''^.
+        let q_dual = dual3(&m.q, &m.q_dot);
+        let (split_dual, kin_dual) = payload_split_with_kinematics(
+            &self.arm,
+            &q_dual,
+            &m.q_dot.map(|v| Dual64::new(v, 0.0)),
+        );
+        let split = PayloadSplit {
+            mc: split_dual.mc.map(|d| d.re),
+            ml: split_dual.ml.map(|d| d.re),
+            cc: split_dual.cc.map(|d| d.re),
+            cl: split_dual.cl.map(|d| d.re),
+            gc: split_dual.gc.map(|d| d.re),
+            gl: split_dual.gl.map(|d| d.re),
+        };
         let j = crate::hydraulics::moment_arms(&self.geometry, &m.q);
         let joint_torque = j.component_mul(&pl);
         let regression = RegressionInputs {
@@ -130,7 +147,7 @@ impl DiarcController {
 
         // Step 1 and its total derivative in one dual pass.
         let x = StepOneInputs {
-            q: dual3(&m.q, &m.q_dot),
+            q: q_dual,
             q_dot: dual3(&m.q_dot, &q_ddot_hat),
             theta: Vector4::from_fn(|i, _| Dual64::new(theta[i], theta_rate[i])),
             dc: dual3(&self.dc, &self.dc_rate),
@@ -138,7 +155,15 @@ impl DiarcController {
             qd_dot: dual3(&r.qd_dot, &r.qd_ddot),
             qd_ddot: dual3(&r.qd_ddot, &r.qd_dddot),
         };
-        let s1 = step_one(&self.arm, &self.geometry, &self.gains, &x);
+        let kin = ArmKinematics {
+            rotation: kin_dual.rotation.map(|r| r.map(|d| d.re)),
+            origin: kin_dual.origin.map(|v| v.map(|d| d.re)),
+            axis: kin_dual.axis.map(|v| v.map(|d| d.re)),
+            com: kin_dual.com.map(|v| v.map(|d| d.re)),
+            inertia_world: kin_dual.inertia_world.map(|r| r.map(|d| d.re)),
+            payload: kin_dual.payload.map(|d| d.re),
+        };
+        let s1 = step_one_split_seed(&self.arm, &self.geometry, &self.gains, &x, split_dual, &kin);
         let pld = s1.pld.map(|d| d.re);
         let z2 = s1.z2.map(|d| d.re);
         // I^ and I^' = dI/dq q' at fixed theta^ (q carries q' as its derivative part).

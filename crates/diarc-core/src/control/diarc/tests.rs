@@ -79,6 +79,17 @@ proptest! {
         // The dual pass's real part is the plain f64 evaluation.
         let plain = step_one(&arm, &geometry, &gains, &base).pld;
         prop_assert!((step_one(&arm, &geometry, &gains, &dual).pld.map(|d| d.re) - plain).norm() <= 1e-12 * (1.0 + plain.norm()));
+        // The controller's pass (model split with the q' seed zeroed, the q'' direction added
+        // through C's linearity in q') gives the same value and derivative.
+        let zero_seed = dual.q_dot.map(|d| Dual64::new(d.re, 0.0));
+        let (split, kin) = crate::arm::payload_split_with_kinematics(&arm, &dual.q, &zero_seed);
+        let kin_re = crate::arm::forward_kinematics(&arm, &base.q);
+        prop_assert!((kin.payload.map(|d| d.re) - kin_re.payload).norm() == 0.0);
+        let seeded = super::desired_force::step_one_split_seed(&arm, &geometry, &gains, &dual, split, &kin_re);
+        let full = step_one(&arm, &geometry, &gains, &dual);
+        let (se, fe) = (seeded.pld.map(|d| d.eps), full.pld.map(|d| d.eps));
+        prop_assert!((se - fe).norm() <= 1e-10 * (1.0 + fe.norm()), "split seed {se} vs full {fe}");
+        prop_assert!((seeded.pld.map(|d| d.re) - full.pld.map(|d| d.re)).norm() <= 1e-12 * (1.0 + plain.norm()));
     }
 }
 
