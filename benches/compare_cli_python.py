@@ -78,7 +78,6 @@ def time_cli(exe: pathlib.Path, scenario: str, runs: int) -> tuple[list[float], 
 
 
 def time_python(scenario: str, runs: int) -> tuple[list[float], dict]:
-    diarc.run(scenario, duration=0.1)  # warm-up (imports, page faults)
     seconds, summary = [], {}
     for _ in range(runs):
         start = time.perf_counter()
@@ -101,26 +100,31 @@ def main() -> int:
     args = parser.parse_args()
     ok = True
 
-    print(f"== whole run: {args.scenario}, median of {args.runs}")
-    py_s, py_summary = time_python(args.scenario, args.runs)
-    nat_s, nat_summary = native_reference(args.scenario, args.runs)
-    py_med, nat_med = statistics.median(py_s), statistics.median(nat_s)
+    print(f"== whole run: {args.scenario}, {args.runs} interleaved rounds (min / median)")
+    py_s, nat_s = [], []
+    diarc.run(args.scenario, duration=0.1)  # warm-up (imports, page faults)
+    for _ in range(args.runs):  # interleaved, so machine load hits both sides alike
+        s, py_summary = time_python(args.scenario, 1)
+        py_s += s
+        s, nat_summary = native_reference(args.scenario, 1)
+        nat_s += s
     same = deterministic(py_summary) == deterministic(nat_summary)
     ok &= same
-    print(f"diarc.run (Python)           {py_med * 1e3:8.1f} ms")
-    print(f"native reference (in-process){nat_med * 1e3:8.1f} ms   Python/native = "
-          f"{py_med / nat_med:.3f}   summaries identical: {same}")
+    py_min, nat_min = min(py_s), min(nat_s)
+    print(f"diarc.run (Python)            {py_min * 1e3:7.1f} / {statistics.median(py_s) * 1e3:7.1f} ms")
+    print(f"native reference (in-process) {nat_min * 1e3:7.1f} / "
+          f"{statistics.median(nat_s) * 1e3:7.1f} ms   Python/native (min) = "
+          f"{py_min / nat_min:.3f}   summaries identical: {same}")
     exe = cli_binary()
     if exe is None:
         print("CLI                          (not available: the `diarc run` subcommand does "
               "not exist yet)")
     else:
         cli_s, cli_summary = time_cli(exe, args.scenario, args.runs)
-        cli_med = statistics.median(cli_s)
         same_cli = deterministic(py_summary) == deterministic(cli_summary)
         ok &= same_cli
-        print(f"CLI (diarc run --summary)    {cli_med * 1e3:8.1f} ms   Python/CLI = "
-              f"{py_med / cli_med:.3f}   summaries identical: {same_cli}")
+        print(f"CLI (diarc run --summary)     {min(cli_s) * 1e3:7.1f} ms (min)   Python/CLI = "
+              f"{py_min / min(cli_s):.3f}   summaries identical: {same_cli}")
 
     print(f"\n== model call: M(q) with a 20 kg payload, best of 5 x {args.calls} calls")
     model = diarc.Model.default()
