@@ -26,3 +26,4 @@ pub use closed_loop::Simulation;
 pub use metrics::{Metrics, Theorem1a};
 pub use outcome::{Outcome, RunResult};
 pub use record::{Record, RunObserver, Sample};
+pub mod log;

@@ -1,0 +1,306 @@
+//! The MCAP log of a run: a [`McapLogger`] ([`RunObserver`]) streams every logged sample to
+//! five JSON channels ([`CHANNELS`]) that Foxglove and the `mcap` readers understand, with the
+//! scenario (TOML) and software version as metadata, the URDF as an attachment, and the outcome
+//! and metrics as metadata at the end.
+//!
+//! **Crash safety.** The current chunk is closed and the file flushed every
+//! [`FLUSH_EVERY_MESSAGES`] messages or every [`FLUSH_EVERY_SIM_SECONDS`] of simulated time,
+//! whichever comes first, so a killed process loses at most the messages since the last flush
+//! (at most 0.5 s of simulated time, at most 2,500 messages). Such a file has no summary or end
+//! magic; a streaming reader that tolerates a missing end (Rust `mcap::read::Options::IgnoreEndMagic`)
+//! reads everything up to the last flush. A run that diverges or is aborted is finished normally.
+
+mod messages;
+pub mod read;
+mod schemas;
+
+pub use messages::{Time, nanos};
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use diarc_core::arm::{ArmModel, DEFAULT_ARM_URDF, forward_kinematics};
+use mcap::records::{MessageHeader, Metadata};
+use mcap::{Attachment, WriteOptions, Writer};
+use serde::Serialize;
+
+use crate::error::SimError;
+use crate::metrics::Metrics;
+use crate::outcome::Outcome;
+use crate::record::{RunObserver, Sample};
+use crate::scenario::Scenario;
+use messages::{ArmState, ControllerInternals, Estimator, FrameTransforms, JointStates};
+
+/// Topics and schema names of the log, in channel order.
+pub const CHANNELS: [(&str, &str); 5] = [
+    ("/arm/state", "diarc.ArmState"),
+    ("/controller/internals", "diarc.ControllerInternals"),
+    ("/estimator", "diarc.Estimator"),
+    ("/joint_states", "foxglove.JointStates"),
+    ("/tf", "foxglove.FrameTransforms"),
+];
+
+/// Close a chunk after this many messages at most.
+pub const FLUSH_EVERY_MESSAGES: u64 = 2_500;
+/// Close a chunk after this much simulated time at most (s).
+pub const FLUSH_EVERY_SIM_SECONDS: f64 = 0.5;
+/// The `library` string written in the MCAP header.
+pub const LIBRARY: &str = concat!("diarc/", env!("CARGO_PKG_VERSION"));
+
+/// Streams a run to an MCAP file. Create it with [`McapLogger::create`], pass it to
+/// [`crate::Simulation::run_scenario`], then call [`McapLogger::close`] for the write result.
+pub struct McapLogger {
+    sink: Sink,
+    arm: ArmModel,
+    sequence: u32,
+    last_flush_t: f64,
+    error: Option<SimError>,
+}
+
+/// The writer, its channels and the reused serialisation buffer.
+struct Sink {
+    writer: Option<Writer<BufWriter<File>>>,
+    path: PathBuf,
+    channels: [u16; 5],
+    buffer: Vec<u8>,
+    messages: u64,
+    since_flush: u64,
+}
+
+fn io_error(path: &Path, e: impl std::fmt::Display) -> SimError {
+    SimError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+impl McapLogger {
+    /// Create `path` and write the header, schemas, channels, the `scenario` and `software`
+    /// metadata and the URDF attachment. Fails if the file cannot be created or the arm loaded.
+    pub fn create(path: &Path, scenario: &Scenario) -> Result<Self, SimError> {
+        let urdf = if scenario.arm.urdf == "default" {
+            DEFAULT_ARM_URDF.to_string()
+        } else {
+            std::fs::read_to_string(&scenario.arm.urdf)
+                .map_err(|e| io_error(Path::new(&scenario.arm.urdf), e))?
+        };
+        let arm = scenario.load_arm()?;
+        let file = File::create(path).map_err(|e| io_error(path, e))?;
+        let mut writer = WriteOptions::new()
+            .library(LIBRARY)
+            .create(BufWriter::new(file))
+            .map_err(|e| io_error(path, e))?;
+        let schemas = [
+            schemas::arm_state(),
+            schemas::controller_internals(),
+            schemas::estimator(),
+            schemas::joint_states(),
+            schemas::frame_transforms(),
+        ];
+        let mut channels = [0u16; 5];
+        let no_metadata = BTreeMap::new();
+        for (i, ((topic, name), schema)) in CHANNELS.iter().zip(&schemas).enumerate() {
+            let data = serde_json::to_vec(schema).expect("schemas serialise");
+            let id = writer
+                .add_schema(name, "jsonschema", &data)
+                .map_err(|e| io_error(path, e))?;
+            channels[i] = writer
+                .add_channel(id, topic, "json", &no_metadata)
+                .map_err(|e| io_error(path, e))?;
+        }
+        let metadata = |name: &str, pairs: &[(&str, String)]| Metadata {
+            name: name.to_string(),
+            metadata: pairs
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.clone()))
+                .collect(),
+        };
+        let records = [
+            metadata(
+                "scenario",
+                &[
+                    ("name", scenario.name.clone()),
+                    ("toml", scenario.to_toml_string()),
+                ],
+            ),
+            metadata(
+                "software",
+                &[
+                    ("name", "diarc".to_string()),
+                    ("version", env!("CARGO_PKG_VERSION").to_string()),
+                    ("library", LIBRARY.to_string()),
+                ],
+            ),
+        ];
+        for m in &records {
+            writer.write_metadata(m).map_err(|e| io_error(path, e))?;
+        }
+        writer
+            .attach(&Attachment {
+                log_time: 0,
+                create_time: 0,
+                name: urdf_name(&scenario.arm.urdf),
+                media_type: "application/xml".to_string(),
+                data: urdf.as_bytes().into(),
+            })
+            .map_err(|e| io_error(path, e))?;
+        writer.flush().map_err(|e| io_error(path, e))?;
+        Ok(Self {
+            sink: Sink {
+                writer: Some(writer),
+                path: path.to_path_buf(),
+                channels,
+                buffer: Vec::with_capacity(4096),
+                messages: 0,
+                since_flush: 0,
+            },
+            arm,
+            sequence: 0,
+            last_flush_t: 0.0,
+            error: None,
+        })
+    }
+
+    /// The file being written.
+    pub fn path(&self) -> &Path {
+        &self.sink.path
+    }
+
+    /// Messages written so far (all channels).
+    pub fn messages(&self) -> u64 {
+        self.sink.messages
+    }
+
+    fn write_sample(&mut self, s: &Sample) -> Result<(), SimError> {
+        let (ns, seq) = (nanos(s.t), self.sequence);
+        let ts = Time::from_nanos(ns);
+        let sink = &mut self.sink;
+        sink.write(0, seq, ns, &ArmState::new(s, ts))?;
+        sink.write(1, seq, ns, &ControllerInternals::new(s, ts))?;
+        sink.write(2, seq, ns, &Estimator::new(s, ts))?;
+        sink.write(3, seq, ns, &JointStates::new(s, ts, self.arm.joint_names()))?;
+        let k = forward_kinematics(&self.arm, &s.q);
+        sink.write(4, seq, ns, &FrameTransforms::new(&self.arm, &k, ts))?;
+        self.sequence = seq.wrapping_add(1);
+        if sink.since_flush >= FLUSH_EVERY_MESSAGES
+            || s.t - self.last_flush_t >= FLUSH_EVERY_SIM_SECONDS
+        {
+            sink.flush()?;
+            self.last_flush_t = s.t;
+        }
+        Ok(())
+    }
+
+    /// Write the `outcome` metadata (status, message, metrics as JSON) and finish the file
+    /// (summary, indexes, footer). Called by [`RunObserver::on_finish`]; idempotent.
+    pub fn finish(&mut self, outcome: Option<(&Outcome, &Metrics)>) -> Result<(), SimError> {
+        let path = self.sink.path.clone();
+        let Some(mut writer) = self.sink.writer.take() else {
+            return Ok(());
+        };
+        if let Some((outcome, metrics)) = outcome {
+            let status = serde_json::to_value(outcome).expect("outcomes serialise");
+            let record = Metadata {
+                name: "outcome".to_string(),
+                metadata: BTreeMap::from([
+                    (
+                        "status".to_string(),
+                        status["status"].as_str().unwrap_or("").to_string(),
+                    ),
+                    ("message".to_string(), outcome.to_string()),
+                    ("outcome".to_string(), status.to_string()),
+                    (
+                        "metrics".to_string(),
+                        serde_json::to_string(metrics).expect("metrics serialise"),
+                    ),
+                ]),
+            };
+            writer
+                .write_metadata(&record)
+                .map_err(|e| io_error(&path, e))?;
+        }
+        writer.finish().map_err(|e| io_error(&path, e))?;
+        Ok(())
+    }
+
+    /// Finish the file if the run did not (e.g. it never started) and return the first write
+    /// error of the run, if any.
+    pub fn close(mut self) -> Result<u64, SimError> {
+        let finished = self.finish(None);
+        match self.error.take() {
+            Some(e) => Err(e),
+            None => finished.map(|()| self.sink.messages),
+        }
+    }
+}
+
+impl Sink {
+    /// Serialise `msg` into the reused buffer and write it to `channel` at `log_time` (ns).
+    fn write<T: Serialize>(
+        &mut self,
+        channel: usize,
+        sequence: u32,
+        log_time: u64,
+        msg: &T,
+    ) -> Result<(), SimError> {
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, msg).map_err(|e| io_error(&self.path, e))?;
+        let header = MessageHeader {
+            channel_id: self.channels[channel],
+            sequence,
+            log_time,
+            publish_time: log_time,
+        };
+        let writer = self
+            .writer
+            .as_mut()
+            .ok_or_else(|| SimError::Observer("log already finished".into()))?;
+        writer
+            .write_to_known_channel(&header, &self.buffer)
+            .map_err(|e| io_error(&self.path, e))?;
+        self.messages += 1;
+        self.since_flush += 1;
+        Ok(())
+    }
+
+    /// Close the current chunk and flush the file.
+    fn flush(&mut self) -> Result<(), SimError> {
+        if let Some(w) = self.writer.as_mut() {
+            w.flush().map_err(|e| io_error(&self.path, e))?;
+        }
+        self.since_flush = 0;
+        Ok(())
+    }
+}
+
+/// The attachment name of the arm's URDF: its file name, or `default_arm.urdf`.
+fn urdf_name(urdf: &str) -> String {
+    if urdf == "default" {
+        return "default_arm.urdf".to_string();
+    }
+    Path::new(urdf)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "arm.urdf".to_string())
+}
+
+impl RunObserver for McapLogger {
+    fn on_sample(&mut self, sample: &Sample) -> Result<(), SimError> {
+        let r = self.write_sample(sample);
+        if let Err(e) = &r {
+            self.error.get_or_insert_with(|| e.clone());
+        }
+        r
+    }
+
+    fn on_finish(&mut self, outcome: &Outcome, metrics: &Metrics) {
+        if let Err(e) = self.finish(Some((outcome, metrics))) {
+            self.error.get_or_insert(e);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,180 @@
+//! JSON Schemas (`jsonschema` encoding, self-contained: no `$ref`) of the log's channels. The
+//! two Foxglove schemas follow the field layout of Foxglove's published `foxglove.JointStates`
+//! and `foxglove.FrameTransforms` JSON schemas (the names must match exactly for its panels).
+
+use serde_json::{Value, json};
+
+/// A Foxglove time `{sec, nsec}`.
+fn time(description: &str) -> Value {
+    json!({
+        "type": "object",
+        "title": "time",
+        "description": description,
+        "properties": {
+            "sec": {"type": "integer", "minimum": 0},
+            "nsec": {"type": "integer", "minimum": 0, "maximum": 999_999_999}
+        }
+    })
+}
+
+/// A fixed-length array of numbers (`null` where the value was not finite).
+fn numbers(n: usize, description: &str) -> Value {
+    json!({
+        "type": "array",
+        "description": description,
+        "items": {"type": ["number", "null"]},
+        "minItems": n,
+        "maxItems": n
+    })
+}
+
+fn boolean(description: &str) -> Value {
+    json!({"type": "boolean", "description": description})
+}
+
+fn object(title: &str, description: &str, properties: Value) -> Value {
+    let required: Vec<Value> = properties
+        .as_object()
+        .map(|p| p.keys().map(|k| Value::String(k.clone())).collect())
+        .unwrap_or_default();
+    json!({
+        "title": title,
+        "description": description,
+        "type": "object",
+        "properties": properties,
+        "required": required
+    })
+}
+
+/// `diarc.ArmState` (`/arm/state`).
+pub fn arm_state() -> Value {
+    object(
+        "diarc.ArmState",
+        "True arm state, reference, tracking error and valve input, per joint (base outwards)",
+        json!({
+            "timestamp": time("Simulated time"),
+            "t": {"type": "number", "description": "Simulated time (s)"},
+            "q": numbers(3, "Joint angles (rad)"),
+            "q_dot": numbers(3, "Joint rates (rad/s)"),
+            "qd": numbers(3, "Desired joint angles (rad)"),
+            "z1": numbers(3, "Tracking error q - qd (rad)"),
+            "p_cap": numbers(3, "Cap-chamber pressures P1 (Pa)"),
+            "p_rod": numbers(3, "Rod-chamber pressures P2 (Pa)"),
+            "u": numbers(3, "Valve commands (V)"),
+            "disturbance": numbers(3, "Disturbance torques (N m)")
+        }),
+    )
+}
+
+/// `diarc.ControllerInternals` (`/controller/internals`).
+pub fn controller_internals() -> Value {
+    object(
+        "diarc.ControllerInternals",
+        "Internal signals of the controller (paper's eqs. 13, 14, 29) and its health flags",
+        json!({
+            "timestamp": time("Simulated time"),
+            "z2": numbers(3, "z2 = q' - qr' (rad/s)"),
+            "z3": numbers(3, "z3 = PL - PLd (N)"),
+            "pld": numbers(3, "Desired load force PLd (N)"),
+            "pld_robust": numbers(3, "Robust part of PLd (N)"),
+            "qld": numbers(3, "Desired load flow QLd (m^2/s)"),
+            "qld_robust": numbers(3, "Robust part of QLd (m^2/s)"),
+            "command_unsaturated": numbers(3, "Valve command before saturation (V)"),
+            "saturated": boolean("A valve command hit the saturation"),
+            "projection_active": boolean("The parameter projection acted"),
+            "rate_limited": boolean("The adaptation rate limit acted"),
+            "non_finite_input": boolean("The controller saw a NaN or infinite input")
+        }),
+    )
+}
+
+/// `diarc.Estimator` (`/estimator`).
+pub fn estimator() -> Value {
+    object(
+        "diarc.Estimator",
+        "Parameter estimate theta^ = [mL (kg), Tn1, Tn2, Tn3 (N m)] against the truth",
+        json!({
+            "timestamp": time("Simulated time"),
+            "theta_hat": numbers(4, "Estimate [mL (kg), Tn (N m)]"),
+            "theta_true": numbers(4, "True [mL (kg), Tn (N m)]"),
+            "theta_hat_rate": numbers(4, "Estimate rate (kg/s, N m/s)"),
+            "gamma_min_eigenvalue": {"type": ["number", "null"], "description": "Smallest eigenvalue of the adaptation gain"},
+            "gamma_max_eigenvalue": {"type": ["number", "null"], "description": "Largest eigenvalue of the adaptation gain"},
+            "resets": {"type": "integer", "minimum": 0, "description": "Covariance resets so far"}
+        }),
+    )
+}
+
+/// `foxglove.JointStates` (`/joint_states`).
+pub fn joint_states() -> Value {
+    json!({
+        "title": "foxglove.JointStates",
+        "description": "The state of a set of joints at a given time.",
+        "type": "object",
+        "properties": {
+            "timestamp": time("Timestamp of the joint states"),
+            "joints": {
+                "type": "array",
+                "description": "Joint states",
+                "items": {
+                    "title": "foxglove.JointState",
+                    "description": "The state of a single joint (revolute or prismatic).",
+                    "type": "object",
+                    "properties": {
+                        "name": {"type": "string", "description": "Joint name"},
+                        "position": {"type": "number", "description": "Joint position (rad)"},
+                        "velocity": {"type": "number", "description": "Joint velocity (rad/s)"},
+                        "acceleration": {"type": "number", "description": "Joint acceleration (rad/s^2)"},
+                        "effort": {"type": "number", "description": "Joint effort (N m)"}
+                    },
+                    "required": ["name"]
+                }
+            }
+        },
+        "required": ["timestamp", "joints"]
+    })
+}
+
+fn xyz_object(title: &str, description: &str, w: bool) -> Value {
+    let mut props = json!({
+        "x": {"type": "number"}, "y": {"type": "number"}, "z": {"type": "number"}
+    });
+    let mut required = vec!["x", "y", "z"];
+    if w {
+        props["w"] = json!({"type": "number"});
+        required.push("w");
+    }
+    json!({
+        "title": title, "description": description, "type": "object",
+        "properties": props, "required": required
+    })
+}
+
+/// `foxglove.FrameTransforms` (`/tf`).
+pub fn frame_transforms() -> Value {
+    json!({
+        "title": "foxglove.FrameTransforms",
+        "description": "An array of FrameTransform messages",
+        "type": "object",
+        "properties": {
+            "transforms": {
+                "type": "array",
+                "description": "Array of transforms",
+                "items": {
+                    "title": "foxglove.FrameTransform",
+                    "description": "Pose of the child frame in the parent frame",
+                    "type": "object",
+                    "properties": {
+                        "timestamp": time("Timestamp of transform"),
+                        "parent_frame_id": {"type": "string", "description": "Name of the parent frame"},
+                        "child_frame_id": {"type": "string", "description": "Name of the child frame"},
+                        "translation": xyz_object("foxglove.Vector3", "Child origin in the parent frame (m)", false),
+                        "rotation": xyz_object("foxglove.Quaternion", "Child orientation in the parent frame", true)
+                    },
+                    "required": ["timestamp", "parent_frame_id", "child_frame_id", "translation", "rotation"]
+                }
+            }
+        },
+        "required": ["transforms"]
+    })
+}
