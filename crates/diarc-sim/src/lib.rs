@@ -26,4 +26,6 @@ pub use closed_loop::Simulation;
 pub use metrics::{Metrics, Theorem1a};
 pub use outcome::{Outcome, RunResult};
 pub use record::{Record, RunObserver, Sample};
+pub mod cli;
 pub mod log;
+pub mod report;

@@ -1,0 +1,138 @@
+//! The `diarc` command line, as a library so it can be tested: [`main`] parses the arguments,
+//! runs the command and returns the process exit code.
+//!
+//! Exit codes: 0 success; 1 the run diverged or a log write failed mid-run (the log is still
+//! finished); 2 bad input (unknown scenario, malformed file, unknown key, value out of range,
+//! unwritable output), reported as one line on stderr; 130 interrupted by Ctrl-C (log finished).
+
+pub mod args;
+mod inspect;
+pub mod observer;
+mod run;
+pub mod table;
+
+use std::ffi::OsString;
+use std::path::Path;
+
+use clap::Parser;
+
+use crate::error::SimError;
+use crate::scenario::Scenario;
+pub use args::{Cli, Command, RunArgs, ScenarioCommand};
+
+/// Exit code of a run that diverged.
+pub const EXIT_DIVERGED: u8 = 1;
+/// Exit code of bad input.
+pub const EXIT_BAD_INPUT: u8 = 2;
+/// Exit code of a run interrupted by Ctrl-C (128 + SIGINT).
+pub const EXIT_INTERRUPTED: u8 = 130;
+
+/// A failed command: the exit code and one line for stderr.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CliError {
+    /// Process exit code.
+    pub code: u8,
+    /// What went wrong (one line).
+    pub message: String,
+}
+
+impl CliError {
+    /// Bad input (exit code 2).
+    pub fn bad_input(message: impl std::fmt::Display) -> Self {
+        Self {
+            code: EXIT_BAD_INPUT,
+            message: message.to_string(),
+        }
+    }
+}
+
+impl From<SimError> for CliError {
+    fn from(e: SimError) -> Self {
+        Self::bad_input(e)
+    }
+}
+
+/// Parse `args` (program name first), run, print, and return the exit code.
+pub fn main(args: impl IntoIterator<Item = OsString>) -> u8 {
+    let cli = match Cli::try_parse_from(args) {
+        Ok(cli) => cli,
+        Err(e) => {
+            let _ = e.print();
+            return if e.use_stderr() { EXIT_BAD_INPUT } else { 0 };
+        }
+    };
+    match execute(cli) {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("diarc: error: {}", one_line(&e.message));
+            e.code
+        }
+    }
+}
+
+/// Collapse a message onto one line.
+fn one_line(message: &str) -> String {
+    message.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+/// Run a parsed command; `Ok` holds the exit code (non-zero for a diverged or interrupted run
+/// that was otherwise handled).
+pub fn execute(cli: Cli) -> Result<u8, CliError> {
+    match cli.command {
+        None => run::run(run::default_run_args(), true),
+        Some(Command::Run(a)) => run::run(a, false),
+        Some(Command::Scenario(ScenarioCommand::List)) => {
+            for name in Scenario::builtin_names() {
+                let s = Scenario::builtin(name)?;
+                let disturbance = serde_json::to_value(&s.disturbance)
+                    .ok()
+                    .and_then(|v| v["kind"].as_str().map(str::to_string))
+                    .unwrap_or_default();
+                println!(
+                    "{name:<18} {:?} controller, {} s, {disturbance} disturbance",
+                    s.controller.kind, s.duration
+                );
+            }
+            Ok(0)
+        }
+        Some(Command::Scenario(ScenarioCommand::Print { name })) => {
+            print!("{}", Scenario::builtin_toml(&name)?);
+            Ok(0)
+        }
+        Some(Command::Validate { file }) => {
+            let s = Scenario::from_file(&file)?;
+            let sim = crate::Simulation::new(s)?;
+            sim.controller()?;
+            let s = sim.scenario();
+            println!(
+                "{}: ok (scenario `{}`, {} s, {:?} controller, Ts = {} s, {} plant sub-steps)",
+                file.display(),
+                s.name,
+                s.duration,
+                s.controller.kind,
+                s.control_period(),
+                sim.substeps()
+            );
+            Ok(0)
+        }
+        Some(Command::Inspect { file }) => inspect::inspect(&file),
+    }
+}
+
+/// A built-in scenario name, or a scenario file.
+pub fn load_scenario(spec: &str) -> Result<Scenario, SimError> {
+    if Scenario::builtin_names().contains(&spec) {
+        return Scenario::builtin(spec);
+    }
+    let path = Path::new(spec);
+    if path.exists() || path.extension().is_some() {
+        return Scenario::from_file(path);
+    }
+    Err(SimError::UnknownScenario {
+        name: spec.to_string(),
+        available: format!(
+            "{} (or give a .toml/.json file)",
+            Scenario::builtin_names().join(", ")
+        ),
+    })
+}

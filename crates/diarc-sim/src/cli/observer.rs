@@ -1,0 +1,110 @@
+//! The observer of a CLI run: the MCAP logger (optional), Ctrl-C and a progress bar.
+
+use std::io::IsTerminal;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::time::{Duration, Instant};
+
+use indicatif::{ProgressBar, ProgressStyle};
+
+use crate::error::SimError;
+use crate::log::McapLogger;
+use crate::metrics::Metrics;
+use crate::outcome::Outcome;
+use crate::record::{RunObserver, Sample};
+use crate::scenario::Scenario;
+
+/// The reason an interrupted run reports (and the CLI recognises).
+pub const INTERRUPTED: &str = "interrupted (Ctrl-C)";
+
+/// Wall time after which a run on a terminal shows a progress bar.
+const PROGRESS_AFTER: Duration = Duration::from_secs(2);
+
+/// Install the Ctrl-C handler once per process; returns the flag it sets.
+pub fn interrupt_flag() -> Arc<AtomicBool> {
+    static FLAG: std::sync::OnceLock<Arc<AtomicBool>> = std::sync::OnceLock::new();
+    FLAG.get_or_init(|| {
+        let flag = Arc::new(AtomicBool::new(false));
+        let f = flag.clone();
+        // Without a handler (e.g. no signal support) Ctrl-C just kills the process.
+        let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
+        flag
+    })
+    .clone()
+}
+
+/// Logger + interrupt + progress.
+pub struct CliObserver {
+    /// The log, if one is written.
+    pub logger: Option<McapLogger>,
+    stop: Arc<AtomicBool>,
+    show_progress: bool,
+    started: Instant,
+    duration: f64,
+    bar: Option<ProgressBar>,
+    samples: u64,
+}
+
+impl CliObserver {
+    /// With an optional logger; `quiet` disables the progress bar.
+    pub fn new(logger: Option<McapLogger>, stop: Arc<AtomicBool>, quiet: bool) -> Self {
+        Self {
+            logger,
+            stop,
+            show_progress: !quiet && std::io::stderr().is_terminal(),
+            started: Instant::now(),
+            duration: 0.0,
+            bar: None,
+            samples: 0,
+        }
+    }
+
+    fn progress(&mut self, t: f64) {
+        self.samples += 1;
+        if !self.show_progress || self.samples % 64 != 0 {
+            return;
+        }
+        if self.bar.is_none() && self.started.elapsed() >= PROGRESS_AFTER {
+            let bar = ProgressBar::new((self.duration * 1e3).round() as u64);
+            bar.set_style(
+                ProgressStyle::with_template("{bar:40} {msg} [{elapsed_precise}, eta {eta}]")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar()),
+            );
+            self.bar = Some(bar);
+        }
+        if let Some(bar) = &self.bar {
+            bar.set_position((t * 1e3).round() as u64);
+            bar.set_message(format!("t = {t:.2} s / {:.2} s", self.duration));
+        }
+    }
+}
+
+impl RunObserver for CliObserver {
+    fn on_start(&mut self, scenario: &Scenario) {
+        self.duration = scenario.duration;
+        self.started = Instant::now();
+        if let Some(l) = &mut self.logger {
+            l.on_start(scenario);
+        }
+    }
+
+    fn on_sample(&mut self, sample: &Sample) -> Result<(), SimError> {
+        if let Some(l) = &mut self.logger {
+            l.on_sample(sample)?;
+        }
+        if self.stop.load(Ordering::Relaxed) {
+            return Err(SimError::Observer(INTERRUPTED.to_string()));
+        }
+        self.progress(sample.t);
+        Ok(())
+    }
+
+    fn on_finish(&mut self, outcome: &Outcome, metrics: &Metrics) {
+        if let Some(bar) = self.bar.take() {
+            bar.finish_and_clear();
+        }
+        if let Some(l) = &mut self.logger {
+            l.on_finish(outcome, metrics);
+        }
+    }
+}

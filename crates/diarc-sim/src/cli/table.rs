@@ -1,0 +1,96 @@
+//! The metrics table `diarc run` prints, and the summary JSON it writes.
+
+use std::fmt::Write;
+
+use serde::Serialize;
+
+use crate::metrics::Metrics;
+use crate::outcome::Outcome;
+
+/// Names of the estimated parameters, in `theta` order.
+pub const THETA_NAMES: [&str; 4] = ["mL (kg)", "Tn1 (N m)", "Tn2 (N m)", "Tn3 (N m)"];
+
+/// The summary JSON of a run.
+#[derive(Debug, Serialize)]
+pub struct Summary<'a> {
+    /// Scenario name.
+    pub scenario: &'a str,
+    /// How the run ended (`status`: completed, diverged, aborted).
+    pub outcome: &'a Outcome,
+    /// Final estimate `theta^ = [mL (kg), Tn (N m)]`.
+    pub theta_hat_final: [f64; 4],
+    /// Final true parameters.
+    pub theta_true_final: [f64; 4],
+    /// Every metric of the run.
+    pub metrics: &'a Metrics,
+    /// Logged samples (in memory and on each log channel).
+    pub samples_logged: usize,
+    /// `logging.decimation` of the scenario.
+    pub decimation: u32,
+    /// The MCAP log written, if any.
+    pub log: Option<String>,
+    /// diarc version.
+    pub version: &'static str,
+}
+
+fn row3(out: &mut String, label: &str, v: [f64; 3], scale: f64, unit: &str) {
+    let _ = write!(out, "  {label:<30}");
+    for x in v {
+        let _ = write!(out, " {:>12.4}", x * scale);
+    }
+    let _ = writeln!(out, "  {unit}");
+}
+
+/// The metrics as a human-readable table (mrad for errors).
+pub fn metrics_table(m: &Metrics, outcome: &Outcome) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "scenario {}: {}", m.scenario, outcome);
+    let _ = write!(out, "  {:<30}", "per joint");
+    for name in &m.joint_names {
+        let _ = write!(out, " {name:>12}");
+    }
+    out.push('\n');
+    row3(&mut out, "max |z1|", m.max_abs_z1, 1e3, "mrad");
+    row3(
+        &mut out,
+        "max |z1|, last second",
+        m.max_abs_z1_last_second,
+        1e3,
+        "mrad",
+    );
+    row3(&mut out, "RMS z1", m.rms_z1, 1e3, "mrad");
+    row3(&mut out, "max |u|", m.max_abs_u, 1.0, "V");
+    row3(
+        &mut out,
+        "saturated fraction",
+        m.saturated_fraction,
+        1.0,
+        "",
+    );
+    let _ = writeln!(
+        out,
+        "  {:<30} {:>12} {:>12} {:>12} {:>12}",
+        "estimate", "final", "truth", "rel. error", "within 5% from"
+    );
+    for j in 0..4 {
+        let since = m.theta_within_5pct_since[j]
+            .map(|t| format!("{t:.3} s"))
+            .unwrap_or_else(|| "never".to_string());
+        let _ = writeln!(
+            out,
+            "  {:<30} {:>12.4} {:>12.4} {:>11.3}% {:>14}",
+            THETA_NAMES[j],
+            m.theta_hat_final[j],
+            m.theta_true_final[j],
+            m.theta_error_relative_final[j] * 100.0,
+            since
+        );
+    }
+    let _ = writeln!(
+        out,
+        "  steps: {} control, {} plant; simulated {:.3} s in {:.3} s wall ({:.0}x real time)",
+        m.control_steps, m.plant_steps, m.simulated_time, m.wall_time, m.real_time_factor
+    );
+    let _ = writeln!(out, "  outcome: {outcome}");
+    out
+}

@@ -1,0 +1,176 @@
+//! The report of a run (plotters, SVG): the paper's figures for our run. Tracking error `z1`
+//! per joint (mrad), valve input `u` per joint (V), and each estimate `theta^` against its
+//! true value (payload mass in kg, the three disturbance torques in N m), from the record.
+
+use plotters::prelude::*;
+
+use crate::outcome::RunResult;
+use crate::record::Sample;
+use crate::scenario::Scenario;
+
+/// Width and height of the report (px).
+pub const SIZE: (u32, u32) = (1200, 1260);
+/// At most this many points per curve (the record is thinned by an even stride).
+pub const MAX_POINTS: usize = 2500;
+
+const JOINT_COLOURS: [RGBColor; 3] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+];
+const THETA_TITLES: [&str; 4] = [
+    "payload mass mL (kg)",
+    "disturbance Tn1, swing (N m)",
+    "disturbance Tn2, boom (N m)",
+    "disturbance Tn3, stick (N m)",
+];
+
+type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
+
+/// Every `stride`-th sample and the last, so a curve has at most [`MAX_POINTS`] points.
+fn thinned(samples: &[Sample]) -> Vec<&Sample> {
+    let stride = samples.len().div_ceil(MAX_POINTS).max(1);
+    let mut out: Vec<&Sample> = samples.iter().step_by(stride).collect();
+    if let Some(last) = samples.last()
+        && !std::ptr::eq(*out.last().unwrap_or(&last), last)
+    {
+        out.push(last);
+    }
+    out
+}
+
+/// Finite range of the values, widened a little (and made non-empty).
+fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+    if !lo.is_finite() {
+        return -1.0..1.0;
+    }
+    let pad = ((hi - lo) * 0.05)
+        .max(1e-9 * hi.abs().max(lo.abs()))
+        .max(1e-12);
+    (lo - pad)..(hi + pad)
+}
+
+/// One panel: `series` (label, colour, points) over time.
+fn panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    y_label: &str,
+    t_end: f64,
+    series: &[(String, RGBColor, Vec<(f64, f64)>)],
+) -> DrawResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    let y = range(series.iter().flat_map(|s| s.2.iter().map(|p| p.1)));
+    let mut chart = ChartBuilder::on(area)
+        .caption(title, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(35)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..t_end.max(1e-9), y)?;
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc(y_label)
+        .light_line_style(WHITE.mix(0.0))
+        .draw()?;
+    for (label, colour, points) in series {
+        let style = ShapeStyle::from(colour).stroke_width(1);
+        let finite = points.iter().copied().filter(|p| p.1.is_finite());
+        chart
+            .draw_series(LineSeries::new(finite, style))?
+            .label(label.as_str())
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.8))
+        .border_style(BLACK)
+        .draw()?;
+    Ok(())
+}
+
+/// The report of `result` as an SVG document.
+pub fn svg(result: &RunResult, scenario: &Scenario) -> DrawResult<String> {
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, SIZE).into_drawing_area();
+        draw(&root, result, scenario)?;
+        root.present()?;
+    }
+    Ok(out)
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, plotters::coord::Shift>,
+    result: &RunResult,
+    scenario: &Scenario,
+) -> DrawResult<()>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let title = format!(
+        "diarc: {} ({:?} controller) - {}",
+        scenario.name, scenario.controller.kind, result.outcome
+    );
+    let root = root.titled(&title, ("sans-serif", 22))?;
+    let samples = thinned(result.record.samples());
+    let t_end = samples.last().map_or(scenario.duration, |s| s.t);
+    let names = &result.metrics.joint_names;
+    let per_joint = |f: &dyn Fn(&Sample) -> f64, i: usize| -> Vec<(f64, f64)> {
+        let _ = i;
+        samples.iter().map(|s| (s.t, f(s))).collect()
+    };
+    let joints = |f: &dyn Fn(&Sample, usize) -> f64| {
+        (0..3)
+            .map(|i| {
+                (
+                    names[i].clone(),
+                    JOINT_COLOURS[i],
+                    per_joint(&|s| f(s, i), i),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let panels = root.split_evenly((3, 2));
+    panel(
+        &panels[0],
+        "tracking error z1",
+        "z1 (mrad)",
+        t_end,
+        &joints(&|s, i| s.z1[i] * 1e3),
+    )?;
+    panel(
+        &panels[1],
+        "valve input u",
+        "u (V)",
+        t_end,
+        &joints(&|s, i| s.u[i]),
+    )?;
+    for j in 0..4 {
+        let series = [
+            (
+                "estimate".to_string(),
+                JOINT_COLOURS[0],
+                samples
+                    .iter()
+                    .map(|s| (s.t, s.diagnostics.theta_hat[j]))
+                    .collect(),
+            ),
+            (
+                "truth".to_string(),
+                BLACK,
+                samples.iter().map(|s| (s.t, s.theta_true[j])).collect(),
+            ),
+        ];
+        let unit = if j == 0 { "kg" } else { "N m" };
+        panel(&panels[2 + j], THETA_TITLES[j], unit, t_end, &series)?;
+    }
+    Ok(())
+}
