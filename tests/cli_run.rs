@@ -1,0 +1,177 @@
+//! `diarc run`, `scenario` and `inspect` end to end, through the built binary.
+
+mod cli_support;
+
+use cli_support::{DIVERGING, diarc, diarc_in};
+use diarc::sim::Scenario;
+use diarc::sim::log::read::LogInfo;
+
+#[test]
+fn a_short_run_prints_the_table_and_writes_summary_log_and_plot() {
+    let (dir, out) = diarc(&[
+        "run",
+        "--set",
+        "duration=1.0",
+        "--set",
+        "logging.decimation=4",
+        "--out",
+        "r.mcap",
+        "--summary",
+        "s.json",
+        "--plot",
+        "p.svg",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    for needle in [
+        "max |z1|",
+        "last second",
+        "RMS z1",
+        "max |u|",
+        "saturated",
+        "mL (kg)",
+        "real time",
+        "completed",
+    ] {
+        assert!(
+            out.stdout.contains(needle),
+            "`{needle}` missing:\n{}",
+            out.stdout
+        );
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.json")).unwrap()).unwrap();
+    assert_eq!(summary["scenario"], "paper-constant");
+    assert_eq!(summary["outcome"]["status"], "completed");
+    assert_eq!(summary["decimation"], 4);
+    assert_eq!(summary["samples_logged"], 251);
+    let m = &summary["metrics"];
+    for key in [
+        "max_abs_z1",
+        "max_abs_z1_last_second",
+        "rms_z1",
+        "max_abs_u",
+        "saturated_fraction",
+        "theta_hat_final",
+        "theta_true_final",
+        "theta_within_5pct_since",
+        "control_steps",
+        "plant_steps",
+        "wall_time",
+        "real_time_factor",
+        "diverged",
+    ] {
+        assert!(!m[key].is_null(), "metric {key} missing");
+    }
+    assert_eq!(m["control_steps"], 1001);
+    assert_eq!(
+        summary["theta_true_final"],
+        serde_json::json!([20.0, 30.0, 30.0, 30.0])
+    );
+    assert_eq!(summary["theta_hat_final"], m["theta_hat_final"]);
+    let info = LogInfo::read(&dir.path().join("r.mcap")).unwrap();
+    assert_eq!(info.count("/arm/state"), 251);
+    let svg = std::fs::read_to_string(dir.path().join("p.svg")).unwrap();
+    assert!(
+        svg.starts_with("<svg")
+            && svg.contains("tracking error z1")
+            && svg.contains("payload mass")
+    );
+}
+
+#[test]
+fn inspect_lists_channels_counts_duration_and_scenario() {
+    let (dir, out) = diarc(&["run", "-q", "--set", "duration=0.5", "--out", "r.mcap"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let out = diarc_in(dir.path(), &["inspect", "r.mcap"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let s = &out.stdout;
+    assert!(s.contains("scenario: paper-constant"), "{s}");
+    assert!(s.contains("duration: 0.500000 s"), "{s}");
+    for topic in [
+        "/arm/state",
+        "/controller/internals",
+        "/estimator",
+        "/joint_states",
+        "/tf",
+    ] {
+        let line = s
+            .lines()
+            .find(|l| l.trim_start().starts_with(topic))
+            .unwrap_or_else(|| panic!("{topic}: {s}"));
+        assert!(line.contains(" 501 messages"), "{line}");
+    }
+    assert!(s.contains("foxglove.JointStates") && s.contains("foxglove.FrameTransforms"));
+    assert!(
+        s.contains("outcome: completed") && s.contains("attachment: default_arm.urdf"),
+        "{s}"
+    );
+}
+
+#[test]
+fn a_diverged_run_exits_1_and_leaves_a_complete_log() {
+    let mut args = vec!["run", "-q", "--out", "d.mcap", "--summary", "d.json"];
+    args.extend(DIVERGING);
+    let (dir, out) = diarc(&args);
+    assert_eq!(out.code, 1, "{}", out.stderr);
+    assert!(out.stderr.contains("diverged at t = "), "{}", out.stderr);
+    let info = LogInfo::read(&dir.path().join("d.mcap")).expect("a finished, CRC-valid MCAP");
+    assert_eq!(info.metadata["outcome"]["status"], "diverged");
+    let n = info.count("/arm/state");
+    assert!(n > 10 && n < 1001, "{n}");
+    assert_eq!(info.count("/tf"), n);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("d.json")).unwrap()).unwrap();
+    assert_eq!(summary["outcome"]["status"], "diverged");
+    assert_eq!(summary["samples_logged"], n);
+}
+
+#[test]
+fn scenario_list_and_print_show_the_embedded_files() {
+    let (_d, out) = diarc(&["scenario", "list"]);
+    assert_eq!(out.code, 0);
+    for name in Scenario::builtin_names() {
+        assert!(out.stdout.contains(name), "{}", out.stdout);
+        let (_d, printed) = diarc(&["scenario", "print", name]);
+        assert_eq!(printed.code, 0);
+        assert_eq!(printed.stdout, Scenario::builtin_toml(name).unwrap());
+        assert!(printed.stdout.contains('#'), "commented");
+    }
+}
+
+#[test]
+fn a_scenario_file_and_no_log_run_without_writing_a_log() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(
+        dir.path().join("mine.toml"),
+        "name = \"mine\"\nduration = 0.3\n",
+    )
+    .unwrap();
+    let out = diarc_in(dir.path(), &["run", "--no-log", "--scenario", "mine.toml"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.contains("scenario mine: completed"),
+        "{}",
+        out.stdout
+    );
+    assert!(!dir.path().join("out").exists());
+}
+
+#[test]
+fn a_bare_diarc_runs_paper_constant_into_out() {
+    let (dir, out) = diarc(&[]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let o = dir.path().join("out");
+    for f in [
+        "paper-constant.mcap",
+        "paper-constant.summary.json",
+        "paper-constant.svg",
+    ] {
+        assert!(o.join(f).is_file(), "{f}");
+    }
+    assert_eq!(
+        LogInfo::read(&o.join("paper-constant.mcap"))
+            .unwrap()
+            .count("/arm/state"),
+        10_001
+    );
+}
