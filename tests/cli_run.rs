@@ -175,3 +175,35 @@ fn a_bare_diarc_runs_paper_constant_into_out() {
         10_001
     );
 }
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_finishes_the_log_and_exits_130() {
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_diarc"))
+        .args(["run", "-q", "--out", "i.mcap", "--set", "duration=60"])
+        .current_dir(dir.path())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let log = dir.path().join("i.mcap");
+    // Wait for the run to be under way (the header is written before the first sample).
+    let started = std::time::Instant::now();
+    while std::fs::metadata(&log).map_or(0, |m| m.len()) < 20_000 {
+        assert!(started.elapsed().as_secs() < 60, "the run did not start");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    let info = LogInfo::read(&log).expect("a finished, CRC-valid MCAP");
+    assert_eq!(info.metadata["outcome"]["status"], "aborted");
+    assert!(info.count("/arm/state") > 0);
+}
