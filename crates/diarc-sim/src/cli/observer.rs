@@ -61,7 +61,7 @@ impl CliObserver {
 
     fn progress(&mut self, t: f64) {
         self.samples += 1;
-        if !self.show_progress || self.samples % 64 != 0 {
+        if !self.show_progress || !self.samples.is_multiple_of(64) {
             return;
         }
         if self.bar.is_none() && self.started.elapsed() >= PROGRESS_AFTER {

@@ -72,14 +72,14 @@ pub fn metrics_table(m: &Metrics, outcome: &Outcome) -> String {
         "  {:<30} {:>12} {:>12} {:>12} {:>12}",
         "estimate", "final", "truth", "rel. error", "within 5% from"
     );
-    for j in 0..4 {
+    for (j, name) in THETA_NAMES.iter().enumerate() {
         let since = m.theta_within_5pct_since[j]
             .map(|t| format!("{t:.3} s"))
             .unwrap_or_else(|| "never".to_string());
         let _ = writeln!(
             out,
             "  {:<30} {:>12.4} {:>12.4} {:>11.3}% {:>14}",
-            THETA_NAMES[j],
+            name,
             m.theta_hat_final[j],
             m.theta_true_final[j],
             m.theta_error_relative_final[j] * 100.0,

@@ -27,6 +27,9 @@ const THETA_TITLES: [&str; 4] = [
 
 type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 
+/// A curve: legend label, colour and `(t, value)` points.
+type Series = (String, RGBColor, Vec<(f64, f64)>);
+
 /// Every `stride`-th sample and the last, so a curve has at most [`MAX_POINTS`] points.
 fn thinned(samples: &[Sample]) -> Vec<&Sample> {
     let stride = samples.len().div_ceil(MAX_POINTS).max(1);
@@ -61,7 +64,7 @@ fn panel<DB: DrawingBackend>(
     title: &str,
     y_label: &str,
     t_end: f64,
-    series: &[(String, RGBColor, Vec<(f64, f64)>)],
+    series: &[Series],
 ) -> DrawResult<()>
 where
     DB::ErrorType: 'static,
