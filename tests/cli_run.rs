@@ -87,18 +87,19 @@ fn inspect_lists_channels_counts_duration_and_scenario() {
     let s = &out.stdout;
     assert!(s.contains("scenario: paper-constant"), "{s}");
     assert!(s.contains("duration: 0.500000 s"), "{s}");
-    for topic in [
-        "/arm/state",
-        "/controller/internals",
-        "/estimator",
-        "/joint_states",
-        "/tf",
+    // Data channels every sample (1 kHz), the 3D-view channels at 100 Hz.
+    for (topic, n) in [
+        ("/arm/state", 501),
+        ("/controller/internals", 501),
+        ("/estimator", 501),
+        ("/joint_states", 51),
+        ("/tf", 51),
     ] {
         let line = s
             .lines()
             .find(|l| l.trim_start().starts_with(topic))
             .unwrap_or_else(|| panic!("{topic}: {s}"));
-        assert!(line.contains(" 501 messages"), "{line}");
+        assert!(line.contains(&format!(" {n} messages")), "{line}");
     }
     assert!(s.contains("foxglove.JointStates") && s.contains("foxglove.FrameTransforms"));
     assert!(
@@ -118,7 +119,9 @@ fn a_diverged_run_exits_1_and_leaves_a_complete_log() {
     assert_eq!(info.metadata["outcome"]["status"], "diverged");
     let n = info.count("/arm/state");
     assert!(n > 10 && n < 1001, "{n}");
-    assert_eq!(info.count("/tf"), n);
+    assert_eq!(info.count("/estimator"), n);
+    assert_eq!(info.count("/tf"), info.count("/joint_states"));
+    assert!(info.count("/tf") >= n / 10);
     let summary: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.path().join("d.json")).unwrap()).unwrap();
     assert_eq!(summary["outcome"]["status"], "diverged");

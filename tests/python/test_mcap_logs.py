@@ -19,6 +19,8 @@ from mcap.reader import make_reader
 
 ROOT = Path(__file__).resolve().parents[2]
 TOPICS = ["/arm/state", "/controller/internals", "/estimator", "/joint_states", "/tf"]
+#: Channels that get every logged sample; the others (3D view) every n-th, per channel metadata.
+DATA_TOPICS = TOPICS[:3]
 
 
 @pytest.fixture(scope="session")
@@ -53,14 +55,15 @@ def read_log(path: Path) -> dict:
     with path.open("rb") as f:
         reader = make_reader(f, validate_crcs=True)
         messages: dict[str, list[tuple[int, dict]]] = {t: [] for t in TOPICS}
-        schemas = {}
+        schemas, every = {}, {}
         for schema, channel, message in reader.iter_messages():
             messages[channel.topic].append((message.log_time, json.loads(message.data)))
             schemas[channel.topic] = (schema.name, schema.encoding, channel.message_encoding)
+            every[channel.topic] = int(channel.metadata["every_nth_logged_sample"])
         metadata = {m.name: dict(m.metadata) for m in reader.iter_metadata()}
         attachments = list(reader.iter_attachments())
         stats = reader.get_summary().statistics
-    return {"messages": messages, "schemas": schemas, "metadata": metadata,
+    return {"messages": messages, "schemas": schemas, "every": every, "metadata": metadata,
             "attachments": attachments, "stats": stats}
 
 
@@ -69,16 +72,28 @@ def expected_samples(periods: int, decimation: int) -> int:
     return periods // decimation + 1 + (1 if periods % decimation else 0)
 
 
+def every_nth_and_last(n: int, every: int) -> int:
+    """Of n logged samples, those with index % every == 0, plus the last."""
+    return expected_samples(n - 1, every)
+
+
 def test_counts_follow_the_decimation_and_match_the_summary(diarc_bin, tmp_path):
     log, summary = run(diarc_bin, tmp_path, "duration=1.0", "logging.decimation=3")
     data = read_log(log)
     n = expected_samples(1000, 3)
     assert summary["samples_logged"] == n
+    # 100 Hz view channels at a 3 ms logging period: every 3rd logged sample.
+    assert data["every"] == {**{t: 1 for t in DATA_TOPICS}, "/joint_states": 3, "/tf": 3}
+    expected = {t: every_nth_and_last(n, data["every"][t]) for t in TOPICS}
     for topic in TOPICS:
-        assert len(data["messages"][topic]) == n, topic
+        assert len(data["messages"][topic]) == expected[topic], topic
     counts = data["stats"].channel_message_counts
-    assert sorted(counts.values()) == [n] * len(TOPICS)
-    assert data["stats"].message_count == n * len(TOPICS)
+    assert sorted(counts.values()) == sorted(expected.values())
+    assert data["stats"].message_count == sum(expected.values())
+    # The view samples are a subset of the data samples, the last one included.
+    arm_times = [t for t, _ in data["messages"]["/arm/state"]]
+    tf_times = [t for t, _ in data["messages"]["/tf"]]
+    assert set(tf_times) <= set(arm_times) and tf_times[-1] == arm_times[-1]
 
 
 def test_times_are_monotone_and_match_the_payload_timestamps(diarc_bin, tmp_path):
@@ -151,8 +166,11 @@ def test_a_diverged_run_leaves_a_complete_readable_log(diarc_bin, tmp_path):
     assert data["metadata"]["outcome"]["status"] == "diverged"
     n = summary["samples_logged"]
     assert 0 < n < 1001
-    for topic in TOPICS:
+    for topic in DATA_TOPICS:
         assert len(data["messages"][topic]) == n
-    assert data["stats"].message_count == n * len(TOPICS)
+    view = len(data["messages"]["/tf"])
+    # Stopped early, so no "last sample" extra: indices 0, every, 2 every, ... below n.
+    assert view == len(data["messages"]["/joint_states"]) == (n - 1) // data["every"]["/tf"] + 1
+    assert data["stats"].message_count == 3 * n + 2 * view
     last_t = data["messages"]["/arm/state"][-1][0] * 1e-9
     assert last_t <= summary["outcome"]["time"] + 1e-9

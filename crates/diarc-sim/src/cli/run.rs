@@ -5,7 +5,8 @@
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::atomic::Ordering;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 use super::observer::{CliObserver, interrupt_flag};
 use super::table::{Summary, metrics_table};
@@ -87,7 +88,13 @@ pub fn run(args: RunArgs, defaults: bool) -> Result<u8, CliError> {
         None => None,
     };
 
-    let stop = interrupt_flag();
+    // Ctrl-C is checked at each logged sample: without samples, keep the default (the process
+    // is killed; there is no log to finish).
+    let stop = if sim.scenario().logging.enabled {
+        interrupt_flag()
+    } else {
+        Arc::new(AtomicBool::new(false))
+    };
     let mut observer = CliObserver::new(logger, stop.clone(), args.quiet);
     let result = sim.run_scenario(&mut observer)?;
     let interrupted = stop.load(Ordering::SeqCst);

@@ -42,6 +42,19 @@ pub const CHANNELS: [(&str, &str); 5] = [
     ("/tf", "foxglove.FrameTransforms"),
 ];
 
+/// Rate of the 3D-view channels `/joint_states` and `/tf` (Hz): they are written at every
+/// `view_every`-th logged sample (see [`view_every`]) and at the final one, which is plenty for
+/// Foxglove's 3D panel and halves the log's volume; the data channels get every logged sample.
+pub const VIEW_RATE_HZ: f64 = 100.0;
+/// Channel metadata key: the channel gets every n-th logged sample (and the last).
+pub const EVERY_NTH_LOGGED_SAMPLE: &str = "every_nth_logged_sample";
+
+/// The view channels' stride in logged samples for `scenario` (>= 1).
+pub fn view_every(scenario: &Scenario) -> u64 {
+    let logged_period = scenario.control_period() * f64::from(scenario.logging.decimation);
+    ((1.0 / (VIEW_RATE_HZ * logged_period)).round() as u64).max(1)
+}
+
 /// Close a chunk after this many messages at most.
 pub const FLUSH_EVERY_MESSAGES: u64 = 2_500;
 /// Close a chunk after this much simulated time at most (s).
@@ -54,7 +67,9 @@ pub const LIBRARY: &str = concat!("diarc/", env!("CARGO_PKG_VERSION"));
 pub struct McapLogger {
     sink: Sink,
     arm: ArmModel,
-    sequence: u32,
+    logged: u64,
+    view_every: u64,
+    final_time: f64,
     last_flush_t: f64,
     error: Option<SimError>,
 }
@@ -64,6 +79,7 @@ struct Sink {
     writer: Option<Writer<BufWriter<File>>>,
     path: PathBuf,
     channels: [u16; 5],
+    sequences: [u32; 5],
     buffer: Vec<u8>,
     messages: u64,
     since_flush: u64,
@@ -90,6 +106,7 @@ impl McapLogger {
         let file = File::create(path).map_err(|e| io_error(path, e))?;
         let mut writer = WriteOptions::new()
             .library(LIBRARY)
+            .compression_level(1)
             .create(BufWriter::new(file))
             .map_err(|e| io_error(path, e))?;
         let schemas = [
@@ -100,14 +117,22 @@ impl McapLogger {
             schemas::frame_transforms(),
         ];
         let mut channels = [0u16; 5];
-        let no_metadata = BTreeMap::new();
+        let view_every = view_every(scenario);
         for (i, ((topic, name), schema)) in CHANNELS.iter().zip(&schemas).enumerate() {
+            let every = if i < 3 { 1 } else { view_every };
+            let rate = 1.0
+                / (scenario.control_period() * f64::from(scenario.logging.decimation))
+                / every as f64;
+            let channel_metadata = BTreeMap::from([
+                (EVERY_NTH_LOGGED_SAMPLE.to_string(), every.to_string()),
+                ("rate_hz".to_string(), format!("{rate}")),
+            ]);
             let data = serde_json::to_vec(schema).expect("schemas serialise");
             let id = writer
                 .add_schema(name, "jsonschema", &data)
                 .map_err(|e| io_error(path, e))?;
             channels[i] = writer
-                .add_channel(id, topic, "json", &no_metadata)
+                .add_channel(id, topic, "json", &channel_metadata)
                 .map_err(|e| io_error(path, e))?;
         }
         let metadata = |name: &str, pairs: &[(&str, String)]| Metadata {
@@ -152,12 +177,15 @@ impl McapLogger {
                 writer: Some(writer),
                 path: path.to_path_buf(),
                 channels,
+                sequences: [0; 5],
                 buffer: Vec::with_capacity(4096),
                 messages: 0,
                 since_flush: 0,
             },
             arm,
-            sequence: 0,
+            logged: 0,
+            view_every,
+            final_time: scenario.control_steps() as f64 * scenario.control_period(),
             last_flush_t: 0.0,
             error: None,
         })
@@ -174,16 +202,19 @@ impl McapLogger {
     }
 
     fn write_sample(&mut self, s: &Sample) -> Result<(), SimError> {
-        let (ns, seq) = (nanos(s.t), self.sequence);
+        let ns = nanos(s.t);
         let ts = Time::from_nanos(ns);
         let sink = &mut self.sink;
-        sink.write(0, seq, ns, &ArmState::new(s, ts))?;
-        sink.write(1, seq, ns, &ControllerInternals::new(s, ts))?;
-        sink.write(2, seq, ns, &Estimator::new(s, ts))?;
-        sink.write(3, seq, ns, &JointStates::new(s, ts, self.arm.joint_names()))?;
-        let k = forward_kinematics(&self.arm, &s.q);
-        sink.write(4, seq, ns, &FrameTransforms::new(&self.arm, &k, ts))?;
-        self.sequence = seq.wrapping_add(1);
+        sink.write(0, ns, &ArmState::new(s, ts))?;
+        sink.write(1, ns, &ControllerInternals::new(s, ts))?;
+        sink.write(2, ns, &Estimator::new(s, ts))?;
+        let last = s.t >= self.final_time - 1e-9;
+        if self.logged.is_multiple_of(self.view_every) || last {
+            sink.write(3, ns, &JointStates::new(s, ts, self.arm.joint_names()))?;
+            let k = forward_kinematics(&self.arm, &s.q);
+            sink.write(4, ns, &FrameTransforms::new(&self.arm, &k, ts))?;
+        }
+        self.logged += 1;
         if sink.since_flush >= FLUSH_EVERY_MESSAGES
             || s.t - self.last_flush_t >= FLUSH_EVERY_SIM_SECONDS
         {
@@ -237,11 +268,11 @@ impl McapLogger {
 }
 
 impl Sink {
-    /// Serialise `msg` into the reused buffer and write it to `channel` at `log_time` (ns).
+    /// Serialise `msg` into the reused buffer and write it to `channel` at `log_time` (ns), with
+    /// the channel's next sequence number.
     fn write<T: Serialize>(
         &mut self,
         channel: usize,
-        sequence: u32,
         log_time: u64,
         msg: &T,
     ) -> Result<(), SimError> {
@@ -249,7 +280,7 @@ impl Sink {
         serde_json::to_writer(&mut self.buffer, msg).map_err(|e| io_error(&self.path, e))?;
         let header = MessageHeader {
             channel_id: self.channels[channel],
-            sequence,
+            sequence: self.sequences[channel],
             log_time,
             publish_time: log_time,
         };
@@ -260,6 +291,7 @@ impl Sink {
         writer
             .write_to_known_channel(&header, &self.buffer)
             .map_err(|e| io_error(&self.path, e))?;
+        self.sequences[channel] = self.sequences[channel].wrapping_add(1);
         self.messages += 1;
         self.since_flush += 1;
         Ok(())

@@ -20,12 +20,17 @@ fn a_run_logs_every_logged_sample_on_every_channel() {
     let info = LogInfo::read(&path).unwrap();
     // 200 periods, every 3rd sample and the last: 0, 3, ..., 198, 200.
     assert_eq!(r.record.len(), 68);
-    for (topic, schema) in CHANNELS {
-        assert_eq!(info.count(topic), 68, "{topic}");
+    // The view channels: every 3rd logged sample (100 Hz at a 3 ms logging period) and the last.
+    assert_eq!(view_every(&Scenario::default()), 10);
+    let s3 = short("0.2", "3");
+    assert_eq!(view_every(&s3), 3);
+    for (i, (topic, schema)) in CHANNELS.into_iter().enumerate() {
+        let expected = if i < 3 { 68 } else { 23 + 1 };
+        assert_eq!(info.count(topic), expected, "{topic}");
         let ch = info.channels.values().find(|c| c.topic == topic).unwrap();
         assert_eq!((ch.schema.as_str(), ch.encoding.as_str()), (schema, "json"));
     }
-    assert_eq!(written, 5 * 68);
+    assert_eq!(written, 3 * 68 + 2 * 24);
     assert_eq!(info.time_range(), Some((0, 200_000_000)));
     assert_eq!(info.scenario_name(), Some("paper-constant"));
     assert_eq!(info.metadata["outcome"]["status"], "completed");
@@ -72,7 +77,7 @@ fn a_file_cut_after_a_flush_is_readable_up_to_it() {
         theta_true: Default::default(),
         diagnostics: Default::default(),
     };
-    // 1.2 s at 1 kHz, 5 messages a sample: a chunk closes every 2,500 messages (500 samples).
+    // 1.2 s at 1 kHz, 3.2 messages a sample: a chunk closes every 0.5 s of simulated time.
     for k in 0..1200 {
         log.on_sample(&crate::record::Sample {
             t: k as f64 * 1e-3,
@@ -82,11 +87,11 @@ fn a_file_cut_after_a_flush_is_readable_up_to_it() {
     }
     let partial = std::fs::read(&path).unwrap();
     let info = LogInfo::from_bytes(&partial, true).unwrap();
-    assert_eq!(info.count("/arm/state"), 1000);
+    assert_eq!(info.count("/arm/state"), 1001);
     assert!(info.truncated);
     assert!(LogInfo::from_bytes(&partial, false).is_err());
     log.close().unwrap();
-    assert_eq!(LogInfo::read(&path).unwrap().count("/tf"), 1200);
+    assert_eq!(LogInfo::read(&path).unwrap().count("/tf"), 120);
 }
 
 #[test]
