@@ -58,7 +58,7 @@ pub struct RunArgs {
         value_name = "NAME|FILE"
     )]
     pub scenario: String,
-    /// The MCAP log to write [default: out/<scenario>.mcap].
+    /// The MCAP log to write [default: out/SCENARIO.mcap].
     #[arg(long, short, value_name = "FILE", conflicts_with = "no_log")]
     pub out: Option<PathBuf>,
     /// Write the run's summary (every metric, outcome, final estimates and truth) as JSON.
