@@ -11,6 +11,7 @@
 //!   `diarc.scenarios()`, `diarc.default_scenario()`, `diarc.load_scenario(path)`.
 //! * [`run`]: `diarc.run(scenario, **overrides)`, the whole run with the GIL released,
 //!   returning `diarc.Result` (pure Python, `python/diarc/_result.py`).
+//! * [`mcap_io`]: `Result.write_mcap(path)` and `diarc.read_mcap(path)`, MCAP logs.
 //! * [`plant`]: `diarc.Plant` (the scenario's true plant `x' = f(t, x, u, T)`) and the
 //!   cylinder kinematics.
 //! * [`controller`]: `diarc.Controller` (any controller, stepped from Python) and
@@ -22,6 +23,7 @@ pub mod controller;
 pub mod convert;
 pub mod dynamics;
 pub mod errors;
+pub mod mcap_io;
 pub mod model;
 pub mod payload;
 pub mod plant;
@@ -43,7 +45,9 @@ fn _diarc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<plant::Plant>()?;
     m.add_class::<controller::Controller>()?;
     m.add_class::<controller::ControlStep>()?;
+    m.add_class::<mcap_io::RunData>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
+    m.add_function(wrap_pyfunction!(mcap_io::read_mcap, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::scenarios, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::default_scenario, m)?)?;
     m.add_function(wrap_pyfunction!(scenario::load_scenario, m)?)?;

@@ -5,7 +5,7 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use diarc_core::{JointVector, ParamVector};
-use diarc_sim::{RunResult, Scenario, SimError, Simulation};
+use diarc_sim::{Metrics, Outcome, Record, RunResult, Scenario, SimError, Simulation};
 use numpy::IntoPyArray;
 use numpy::ndarray::{Array1, Array2};
 use pyo3::prelude::*;
@@ -13,6 +13,7 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyType};
 
 use crate::errors::{panic_error, panic_message, sim_error};
+use crate::mcap_io::RunData;
 use crate::scenario::{resolve, to_dict};
 
 type JointSignal = fn(&diarc_sim::Sample) -> JointVector;
@@ -67,8 +68,10 @@ const FLAG_SIGNALS: [(&str, FlagSignal); 4] = [
 
 /// A finished run with its record laid out column by column (built without the GIL).
 pub(crate) struct Finished {
-    scenario: Scenario,
-    run: RunResult,
+    data: RunData,
+    /// The metrics and the outcome as JSON.
+    summary: String,
+    outcome: String,
     joint: Vec<Array2<f64>>,
     param: Vec<Array2<f64>>,
     scalar: Vec<Array1<f64>>,
@@ -78,7 +81,28 @@ pub(crate) struct Finished {
 
 impl Finished {
     fn new(scenario: Scenario, run: RunResult) -> Self {
-        let samples = run.record.samples();
+        let summary = serde_json::to_string(&run.metrics).expect("metrics serialise");
+        let outcome = serde_json::to_string(&run.outcome).expect("outcomes serialise");
+        Self::from_parts(
+            scenario,
+            run.record,
+            run.outcome,
+            Some(run.metrics),
+            summary,
+            outcome,
+        )
+    }
+
+    /// From the parts of a run (`summary` and `outcome` as JSON), e.g. read from a log.
+    pub(crate) fn from_parts(
+        scenario: Scenario,
+        record: Record,
+        outcome_value: Outcome,
+        metrics: Option<Metrics>,
+        summary: String,
+        outcome: String,
+    ) -> Self {
+        let samples = record.samples();
         let n = samples.len();
         let joint = JOINT_SIGNALS
             .iter()
@@ -104,8 +128,14 @@ impl Finished {
             .collect();
         let resets = samples.iter().map(|s| s.diagnostics.resets).collect();
         Self {
-            scenario,
-            run,
+            data: RunData {
+                scenario,
+                record,
+                outcome: outcome_value,
+                metrics,
+            },
+            summary,
+            outcome,
             joint,
             param,
             scalar,
@@ -115,7 +145,7 @@ impl Finished {
     }
 
     /// The arrays (read-only), by name.
-    fn arrays<'py>(self, py: Python<'py>) -> PyResult<(Bound<'py, PyDict>, Scenario, RunResult)> {
+    fn arrays<'py>(self, py: Python<'py>) -> PyResult<(Bound<'py, PyDict>, Handed)> {
         let out = PyDict::new(py);
         let freeze = |a: Bound<'py, PyAny>| -> PyResult<Bound<'py, PyAny>> {
             let kwargs = PyDict::new(py);
@@ -136,8 +166,22 @@ impl Finished {
             out.set_item(name, freeze(a.into_pyarray(py).into_any())?)?;
         }
         out.set_item("resets", freeze(self.resets.into_pyarray(py).into_any())?)?;
-        Ok((out, self.scenario, self.run))
+        Ok((
+            out,
+            Handed {
+                data: self.data,
+                summary: self.summary,
+                outcome: self.outcome,
+            },
+        ))
     }
+}
+
+/// A finished run once its arrays are handed over.
+struct Handed {
+    data: RunData,
+    summary: String,
+    outcome: String,
 }
 
 /// Build the simulation and run it to the end; catches panics (a diarc bug) as errors.
@@ -159,21 +203,19 @@ fn result_type(py: Python<'_>) -> PyResult<&Bound<'_, PyType>> {
 
 /// Wrap a finished run in a `diarc.Result`.
 pub(crate) fn to_result<'py>(py: Python<'py>, finished: Finished) -> PyResult<Bound<'py, PyAny>> {
-    let (arrays, scenario, run) = finished.arrays(py)?;
+    let (arrays, rest) = finished.arrays(py)?;
     let json = py.import("json")?;
-    let summary = serde_json::to_string(&run.metrics)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("metrics as JSON: {e}")))?;
-    let summary = json.call_method1("loads", (summary,))?;
-    let outcome = serde_json::to_string(&run.outcome)
-        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(format!("outcome as JSON: {e}")))?;
-    let outcome_details = json.call_method1("loads", (outcome,))?;
-    let message = run.outcome.to_string();
+    let summary = json.call_method1("loads", (rest.summary,))?;
+    let outcome_details = json.call_method1("loads", (rest.outcome,))?;
+    let message = rest.data.outcome.to_string();
+    let scenario = to_dict(py, &rest.data.scenario)?;
     result_type(py)?.call1((
         arrays,
         summary,
         outcome_details,
         message,
-        to_dict(py, &scenario)?,
+        scenario,
+        Bound::new(py, rest.data)?,
     ))
 }
 

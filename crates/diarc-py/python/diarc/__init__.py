@@ -11,6 +11,8 @@ Runs (the GIL is released for the whole run)::
     result = diarc.run(overrides={"controller.kind": "pid"}, duration=2.0)
     result.z1              # (T, 3) tracking error [rad]
     result.summary         # the CLI's summary metrics
+    result.write_mcap("run.mcap")                                  # the CLI's MCAP log
+    result = diarc.read_mcap("run.mcap")                           # back (also CLI logs)
 
 Overrides: keyword arguments name top-level keys, ``__`` standing for a dot
 (``controller__kind="pid"``); ``overrides={"dotted.path": value}`` takes dotted paths. Both
@@ -55,6 +57,7 @@ from diarc._diarc import (
     nonlinear_effects,
     payload_split,
     plant_derivative,
+    read_mcap,
     run,
     scenarios,
 )
@@ -84,6 +87,7 @@ __all__ = [
     "nonlinear_effects",
     "payload_split",
     "plant_derivative",
+    "read_mcap",
     "run",
     "scenarios",
 ]

@@ -24,6 +24,7 @@ from diarc._diarc import (
     nonlinear_effects as nonlinear_effects,
     payload_split as payload_split,
     plant_derivative as plant_derivative,
+    read_mcap as read_mcap,
     run as run,
     scenarios as scenarios,
     __version__ as __version__,
@@ -54,6 +55,7 @@ __all__ = [
     "nonlinear_effects",
     "payload_split",
     "plant_derivative",
+    "read_mcap",
     "run",
     "scenarios",
 ]

@@ -405,6 +405,28 @@ def run(
         state does not exist (e.g. a holding pressure beyond the supply).
     """
 
+def read_mcap(path: str | os.PathLike[str]) -> Result:
+    """Read an MCAP log written by ``diarc run --out`` or :meth:`Result.write_mcap`.
+
+    The samples come from the ``/arm/state``, ``/controller/internals`` and ``/estimator``
+    channels (chunk CRCs validated), the scenario from the ``scenario`` metadata (TOML), the
+    outcome and ``summary`` from the ``outcome`` metadata. Every field of :class:`Result` is in
+    the log; a value logged as JSON ``null`` (NaN or infinity) reads back as NaN.
+
+    Raises
+    ------
+    FileNotFoundError
+        If ``path`` does not exist.
+    DiarcError
+        If the file is not a complete, valid diarc log (bad CRC, truncated, missing metadata).
+    """
+
+@final
+class _RunData:
+    """The native record behind a :class:`Result` (what :meth:`Result.write_mcap` writes)."""
+
+    def write_mcap(self, path: str | os.PathLike[str]) -> None: ...
+
 from diarc._result import Result as Result
 
 # --- the plant --------------------------------------------------------------------------------

@@ -7,12 +7,13 @@ result can be shared freely. pandas and matplotlib are optional: :meth:`Result.t
 
 from __future__ import annotations
 
+import os
 from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 
-from diarc._diarc import SimulationError
+from diarc._diarc import SimulationError, _RunData
 
 _F = npt.NDArray[np.float64]
 
@@ -137,6 +138,7 @@ class Result:
     outcome_details: dict[str, Any]
     message: str
     scenario: dict[str, Any]
+    _run_data: _RunData
 
     def __init__(
         self,
@@ -145,8 +147,10 @@ class Result:
         outcome: dict[str, Any],
         message: str,
         scenario: dict[str, Any],
+        run_data: _RunData,
     ) -> None:
-        # Built by the native module; not meant to be constructed by users.
+        # Built by the native module; not meant to be constructed by users. ``run_data`` holds
+        # the native record (scenario, samples, outcome, metrics) that write_mcap logs.
         for name, value in arrays.items():
             object.__setattr__(self, name, value)
         object.__setattr__(self, "summary", summary)
@@ -154,6 +158,7 @@ class Result:
         object.__setattr__(self, "outcome_details", outcome)
         object.__setattr__(self, "message", message)
         object.__setattr__(self, "scenario", scenario)
+        object.__setattr__(self, "_run_data", run_data)
 
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError(f"Result is read-only (cannot set {name!r})")
@@ -204,6 +209,23 @@ class Result:
         err.value = float("nan") if value is None else float(value)
         err.result = self
         raise err
+
+    def write_mcap(self, path: str | os.PathLike[str]) -> None:
+        """Write this run as an MCAP log at ``path``, the same file as ``diarc run --out``.
+
+        The recorded samples are written (the run is not repeated): the channels
+        ``/arm/state``, ``/controller/internals``, ``/estimator``, ``/joint_states`` and ``/tf``,
+        the scenario and software metadata, the URDF attachment and the outcome and metrics.
+        :func:`diarc.read_mcap` reads it back into an equal :class:`Result`.
+
+        Raises
+        ------
+        OSError
+            If the file cannot be written.
+        DiarcError
+            If this result was read from a log whose metrics could not be parsed.
+        """
+        self._run_data.write_mcap(path)
 
     def to_pandas(self) -> Any:
         """The time series as a ``pandas.DataFrame`` indexed by ``t`` [s].
