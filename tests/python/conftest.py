@@ -1,11 +1,15 @@
-"""Shared fixtures: the diarc default model, its Pinocchio twin (the independent oracle) and
-seeded samples of the joint space. Pinocchio is a required test dependency (installed by
+"""Shared fixtures: the diarc default model, its Pinocchio twin (the independent oracle),
+seeded samples of the joint space, and the `diarc` CLI executable. Pinocchio is a required test dependency (installed by
 scripts/python-env.sh): if it is missing the oracle tests fail, they never skip."""
 
 from __future__ import annotations
 
 import importlib
+import json
+import os
+import subprocess
 from dataclasses import dataclass
+from pathlib import Path
 from types import ModuleType
 
 import numpy as np
@@ -127,3 +131,23 @@ def pytest_terminal_summary(terminalreporter, exitstatus, config) -> None:
         terminalreporter.section("diarc vs Pinocchio: max relative error (norm-wise)")
         for name, err in sorted(ERRORS.worst.items()):
             terminalreporter.write_line(f"{name:<34} {err:.2e}")
+
+
+#: The repository root.
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="session")
+def diarc_bin() -> Path:
+    """Path of the `diarc` executable (built with cargo if `DIARC_BIN` is not set)."""
+    if "DIARC_BIN" in os.environ:
+        return Path(os.environ["DIARC_BIN"])
+    out = subprocess.run(
+        ["cargo", "build", "--locked", "--bin", "diarc", "--message-format=json-render-diagnostics"],
+        cwd=ROOT, check=True, capture_output=True, text=True,
+    ).stdout
+    for line in out.splitlines():
+        msg = json.loads(line)
+        if msg.get("reason") == "compiler-artifact" and msg.get("executable") and msg["target"]["name"] == "diarc":
+            return Path(msg["executable"])
+    raise RuntimeError("cargo did not report the diarc executable")

@@ -7,7 +7,6 @@ The binary is `$DIARC_BIN` if set, else the one `cargo build --bin diarc` produc
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 from pathlib import Path
 
@@ -23,21 +22,6 @@ SIGNALS = JOINT_SIGNALS + PARAM_SIGNALS + SCALAR_SIGNALS
 WALL_CLOCK = ("wall_time", "real_time_factor")
 DIVERGING = {"controller.kind": "pid", "controller.pid.kp": [1e4, 1e4, 1e4]}
 
-
-@pytest.fixture(scope="session")
-def diarc_bin() -> Path:
-    """Path of the `diarc` executable (built with cargo if `DIARC_BIN` is not set)."""
-    if "DIARC_BIN" in os.environ:
-        return Path(os.environ["DIARC_BIN"])
-    out = subprocess.run(
-        ["cargo", "build", "--locked", "--bin", "diarc", "--message-format=json-render-diagnostics"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
-    ).stdout
-    for line in out.splitlines():
-        msg = json.loads(line)
-        if msg.get("reason") == "compiler-artifact" and msg.get("executable") and msg["target"]["name"] == "diarc":
-            return Path(msg["executable"])
-    raise RuntimeError("cargo did not report the diarc executable")
 
 
 def without_wall_clock(summary: dict) -> dict:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import json
 import math
-import os
 import subprocess
 import tomllib
 from pathlib import Path
@@ -22,21 +21,6 @@ TOPICS = ["/arm/state", "/controller/internals", "/estimator", "/joint_states", 
 #: Channels that get every logged sample; the others (3D view) every n-th, per channel metadata.
 DATA_TOPICS = TOPICS[:3]
 
-
-@pytest.fixture(scope="session")
-def diarc_bin() -> Path:
-    """Path of the `diarc` executable (built with cargo if `DIARC_BIN` is not set)."""
-    if "DIARC_BIN" in os.environ:
-        return Path(os.environ["DIARC_BIN"])
-    out = subprocess.run(
-        ["cargo", "build", "--locked", "--bin", "diarc", "--message-format=json-render-diagnostics"],
-        cwd=ROOT, check=True, capture_output=True, text=True,
-    ).stdout
-    for line in out.splitlines():
-        msg = json.loads(line)
-        if msg.get("reason") == "compiler-artifact" and msg.get("executable") and msg["target"]["name"] == "diarc":
-            return Path(msg["executable"])
-    raise RuntimeError("cargo did not report the diarc executable")
 
 
 def run(diarc_bin: Path, tmp: Path, *sets: str, expect: int = 0) -> tuple[Path, dict]:
