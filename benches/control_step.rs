@@ -5,50 +5,26 @@
 use std::hint::black_box;
 
 use ::diarc::core::JointVector;
-use ::diarc::core::control::{
-    AnyController, Controller, ControllerKind, ControllerSettings, Measurement, Reference,
-    Trajectory,
-};
+use ::diarc::core::control::{AnyController, Controller, ControllerKind, Measurement, Reference};
 use ::diarc::core::plant::{Plant, PlantState, PlantVector};
 use ::diarc::sim::integrator::rk4_step;
+use ::diarc::sim::testing::BareLoop;
 use criterion::{Criterion, criterion_group, criterion_main};
 
 /// Run `kind` on the default plant for 2 s; return the controller, state and reference there.
 fn warmed_up(kind: ControllerKind) -> (AnyController, Plant, PlantVector, Reference, f64) {
-    let plant = Plant::default_arm();
-    let mut ctrl = ControllerSettings {
-        kind,
-        ..Default::default()
+    let mut lp = BareLoop::new(kind);
+    for _ in 0..2000 {
+        lp.step();
     }
-    .build(&plant.arm, &plant.hydraulics)
-    .unwrap();
-    let traj = Trajectory::default();
-    let dist = JointVector::repeat(30.0);
-    let mut x = plant
-        .equilibrium_state(&traj.reference(0.0).qd, &dist, 1e6)
-        .unwrap()
-        .to_vector();
-    let mut t = 0.0;
-    for k in 0..2000 {
-        t = k as f64 * 1e-3;
-        let s = PlantState::from_vector(&x);
-        let m = Measurement {
-            q: s.q,
-            q_dot: s.q_dot,
-            p_cap: s.p_cap,
-            p_rod: s.p_rod,
-        };
-        let out = ctrl.step(&m, &traj.reference(t), t);
-        for j in 0..10 {
-            x = rk4_step(
-                |tt, xx| plant.derivative(tt, xx, &out.command, &dist),
-                t + j as f64 * 1e-4,
-                &x,
-                1e-4,
-            );
-        }
-    }
-    (ctrl, plant, x, traj.reference(t), t)
+    let t = lp.time();
+    (
+        lp.controller,
+        lp.plant,
+        lp.state,
+        lp.trajectory.reference(t),
+        t,
+    )
 }
 
 fn control_step(c: &mut Criterion) {

@@ -1,12 +1,8 @@
 //! Zero heap allocations on the control step and the plant derivative, counted by a global
 //! allocator of this test binary (its own process, so nothing else counts).
 
-use ::diarc::core::JointVector;
-use ::diarc::core::control::{
-    Controller, ControllerKind, ControllerSettings, Measurement, Trajectory,
-};
-use ::diarc::core::plant::{Plant, PlantState};
-use ::diarc::sim::integrator::rk4_step;
+use ::diarc::core::control::ControllerKind;
+use ::diarc::sim::testing::BareLoop;
 
 #[path = "common/counting_allocator.rs"]
 mod counting_allocator;
@@ -15,48 +11,23 @@ use counting_allocator::{Counting, allocations};
 #[global_allocator]
 static GLOBAL: Counting = Counting;
 
-/// Run the closed loop for `steps` control periods and return the allocations counted.
+/// Run the closed loop for `steps` control periods after `warm_up` and return the
+/// allocations counted meanwhile.
 fn closed_loop_allocations(kind: ControllerKind, warm_up: usize, steps: usize) -> u64 {
-    let plant = Plant::default_arm();
-    let settings = ControllerSettings {
-        kind,
-        ..Default::default()
-    };
-    let mut ctrl = settings.build(&plant.arm, &plant.hydraulics).unwrap();
-    let traj = Trajectory::default();
-    let dist = JointVector::repeat(30.0);
-    let mut x = plant
-        .equilibrium_state(&traj.reference(0.0).qd, &dist, 1e6)
-        .unwrap()
-        .to_vector();
-    let mut before = 0;
-    for k in 0..warm_up + steps {
-        if k == warm_up {
-            before = allocations();
-        }
-        let t = k as f64 * 1e-3;
-        let s = PlantState::from_vector(&x);
-        let m = Measurement {
-            q: s.q,
-            q_dot: s.q_dot,
-            p_cap: s.p_cap,
-            p_rod: s.p_rod,
-        };
-        let out = ctrl.step(&m, &traj.reference(t), t);
-        for j in 0..10 {
-            x = rk4_step(
-                |tt, xx| plant.derivative(tt, xx, &out.command, &dist),
-                t + j as f64 * 1e-4,
-                &x,
-                1e-4,
-            );
-        }
+    let mut lp = BareLoop::new(kind);
+    for _ in 0..warm_up {
+        lp.step();
     }
+    let before = allocations();
+    for _ in 0..steps {
+        lp.step();
+    }
+    let counted = allocations() - before;
     assert!(
-        x.iter().all(|v| v.is_finite()),
+        lp.state.iter().all(|v| v.is_finite()),
         "{kind:?} loop stayed finite"
     );
-    allocations() - before
+    counted
 }
 
 #[test]

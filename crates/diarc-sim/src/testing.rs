@@ -1,5 +1,6 @@
 //! Minimal controllers for testing the simulator itself (not for controlling the arm well):
-//! a closed valve and a decoupled PD on the valve command.
+//! a closed valve and a decoupled PD on the valve command; and the bare closed loop of the
+//! benches and the allocation tests.
 
 use diarc_core::JointVector;
 use diarc_core::control::{ControlDiagnostics, ControlOutput, Controller, Measurement, Reference};
@@ -81,4 +82,86 @@ impl Controller for ValvePd {
         }
     }
     fn reset(&mut self) {}
+}
+
+/// The paper's closed loop stripped to its core (no record, no metrics, no noise): the default
+/// plant under the constant 30 N m disturbance, a controller of the given kind with default
+/// settings, the paper's trajectory, 1 ms control periods of 10 RK4 sub-steps of 0.1 ms.
+/// For benches and allocation counting: [`BareLoop::step`] allocates nothing.
+#[derive(Debug, Clone)]
+pub struct BareLoop {
+    /// The true plant.
+    pub plant: Plant,
+    /// The controller.
+    pub controller: diarc_core::control::AnyController,
+    /// The reference trajectory.
+    pub trajectory: diarc_core::control::Trajectory,
+    /// The disturbance torque (N m).
+    pub disturbance: JointVector,
+    /// The plant state.
+    pub state: diarc_core::plant::PlantVector,
+    /// Control periods taken.
+    pub steps: u64,
+}
+
+impl BareLoop {
+    /// Start at the static equilibrium at `qd(0)`.
+    pub fn new(kind: diarc_core::control::ControllerKind) -> Self {
+        let plant = Plant::default_arm();
+        let settings = diarc_core::control::ControllerSettings {
+            kind,
+            ..Default::default()
+        };
+        let controller = settings
+            .build(&plant.arm, &plant.hydraulics)
+            .expect("default settings build");
+        let trajectory = diarc_core::control::Trajectory::default();
+        let disturbance = JointVector::repeat(30.0);
+        let state = plant
+            .equilibrium_state(&trajectory.reference(0.0).qd, &disturbance, 1e6)
+            .expect("the paper's start is an equilibrium")
+            .to_vector();
+        Self {
+            plant,
+            controller,
+            trajectory,
+            disturbance,
+            state,
+            steps: 0,
+        }
+    }
+
+    /// Time (s) of the next control sample.
+    pub fn time(&self) -> f64 {
+        self.steps as f64 * 1e-3
+    }
+
+    /// The measurement the controller sees now (the true state).
+    pub fn measurement(&self) -> Measurement {
+        let s = diarc_core::plant::PlantState::from_vector(&self.state);
+        Measurement {
+            q: s.q,
+            q_dot: s.q_dot,
+            p_cap: s.p_cap,
+            p_rod: s.p_rod,
+        }
+    }
+
+    /// One control period: a controller step, then 10 RK4 sub-steps with the command held.
+    pub fn step(&mut self) {
+        let t = self.time();
+        let out = self
+            .controller
+            .step(&self.measurement(), &self.trajectory.reference(t), t);
+        for j in 0..10 {
+            let (plant, d) = (&self.plant, &self.disturbance);
+            self.state = crate::integrator::rk4_step(
+                |tt, xx| plant.derivative(tt, xx, &out.command, d),
+                t + f64::from(j) * 1e-4,
+                &self.state,
+                1e-4,
+            );
+        }
+        self.steps += 1;
+    }
 }
