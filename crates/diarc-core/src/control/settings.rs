@@ -20,7 +20,8 @@ pub enum ControllerKind {
     /// The paper's DIARC: backstepping ARC law with least-squares `theta^` (35)-(37).
     #[default]
     Diarc,
-    /// Direct ARC: the same law with gradient adaptation `theta^' = Proj(sat(Gamma phi2^T z2))`.
+    /// Direct ARC: the same law with gradient adaptation of the overparametrised `beta` (23),
+    /// `beta^' = Proj(sat(Gamma (E phi2^T z2 + phi3^T z3)))` (17), (31).
     DirectArc,
     /// Deterministic robust control: the same law with `theta^` fixed at `estimator.theta0`.
     Robust,

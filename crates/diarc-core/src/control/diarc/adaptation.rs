@@ -1,28 +1,34 @@
 //! How the DIARC law obtains `theta^`: the indirect least-squares estimator (34)-(37) of the
-//! paper, the direct gradient law of the ARC baseline, or no adaptation (deterministic robust).
+//! paper, the direct gradient law of the ARC baseline (on the overparametrised `beta` (23)), or
+//! no adaptation (deterministic robust).
 
 use serde::{Deserialize, Serialize};
 
+use super::beta::{BetaBox, BetaVector, beta_of_theta, beta_scale, theta_part};
+use crate::ParamVector;
 use crate::control::least_squares::{LeastSquares, LeastSquaresSettings};
-use crate::control::projection::{ParamBox, project};
-use crate::control::rate_limit::saturate_rate;
 use crate::control::regression::{FilteredRegressor, RegressionInputs};
 use crate::error::{ModelError, check_positive};
-use crate::{ParamMatrix, ParamVector};
 
-/// Gains of the direct (gradient) adaptation `theta^' = Proj(sat(Gamma phi2^T z2))`.
+/// Gains of the direct (gradient) adaptation of the overparametrised `beta` (23),
+/// `beta^' = Proj(sat(Gamma tau))` with `tau = E phi2^T z2 + phi3^T z3` (17), (31).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GradientSettings {
-    /// Diagonal of `Gamma` in physical units: `[kg^2/(N m s) ... , (N m)^2 ...]`, i.e. the rate
-    /// (kg/s, N m/s) per unit of `phi2^T z2`.
+    /// Gains of the entries of `beta` that are `theta` itself, `[mL, Tn1, Tn2, Tn3]`, in
+    /// physical units (the rate, kg/s or N m/s, per unit of the adaptation function). An entry
+    /// `theta1^k x` of `beta` (x = `mL` or a `Tn_i`, k = 1, 2) carries `x`'s gain times
+    /// `s1^(2 k)` (`s1 = estimator.scale[0]`, kg): the same gain in normalised units.
     pub gamma: [f64; 4],
 }
 
 impl Default for GradientSettings {
     fn default() -> Self {
-        // Tuned on paper-constant: a sweep from diag(1, 10, 10, 10) to diag(200, 2e4, 2e4, 2e4)
-        // gave the smallest max |z1| here; larger gains make the estimates wander to the bounds.
+        // Swept on paper-constant (README, "The controller"): from 1 down to 1e-8 times this the
+        // rate limit (12) acts on (nearly) every sample and the figures do not change; from
+        // 1e-9 down to 1e-10 times it the law runs on Gamma tau itself (rate limit on ~1 % of
+        // the samples) with max |z1| within 4 % of these; below, tracking degrades. The
+        // estimates miss the truth by 70-120 % across the whole sweep.
         Self {
             gamma: [5.0, 50.0, 50.0, 50.0],
         }
@@ -39,15 +45,40 @@ impl GradientSettings {
     }
 }
 
-/// The direct gradient adaptation state.
+/// The direct gradient adaptation state: `beta^` and its rate, a diagonal `Gamma`.
 #[derive(Debug, Clone)]
 pub(crate) struct GradientAdaptation {
-    pub gamma: ParamMatrix,
-    pub theta: ParamVector,
-    pub rate: ParamVector,
-    pub bounds: ParamBox,
-    pub scale: ParamVector,
+    pub gamma: BetaVector,
+    pub beta: BetaVector,
+    pub rate: BetaVector,
+    pub bounds: BetaBox,
+    /// Scale of `beta` for the rate limit (12), from the scale of `theta`.
+    pub scale: BetaVector,
     pub rate_limit: f64,
+}
+
+impl GradientAdaptation {
+    fn new(settings: &GradientSettings, estimator: &LeastSquaresSettings) -> Self {
+        let s1 = estimator.scale[0];
+        let g = settings.gamma;
+        let mut gamma = BetaVector::zeros();
+        for k in 0..3 {
+            let f = s1.powi(2 * k as i32);
+            gamma[k] = g[0] * f;
+            for i in 0..3 {
+                gamma[3 + 3 * k + i] = g[1 + i] * f;
+            }
+        }
+        let bounds = BetaBox::from_theta_box(&estimator.bounds);
+        Self {
+            gamma,
+            beta: bounds.clamp(&beta_of_theta(&estimator.theta0)),
+            rate: BetaVector::zeros(),
+            bounds,
+            scale: beta_scale(&estimator.scale),
+            rate_limit: estimator.rate_limit,
+        }
+    }
 }
 
 /// What one adaptation update reports.
@@ -70,7 +101,7 @@ pub(crate) enum Adaptation {
         regressor: FilteredRegressor,
         estimator: LeastSquares,
     },
-    /// Direct: gradient of the step-1 Lyapunov function.
+    /// Direct: gradient of the step-2 Lyapunov function in the overparametrised `beta`.
     Gradient(GradientAdaptation),
     /// None: `theta^` fixed at its initial value.
     Fixed { theta: ParamVector },
@@ -78,14 +109,16 @@ pub(crate) enum Adaptation {
 
 impl Adaptation {
     pub fn gradient(settings: &GradientSettings, estimator: &LeastSquaresSettings) -> Self {
-        Self::Gradient(GradientAdaptation {
-            gamma: ParamMatrix::from_diagonal(&ParamVector::from(settings.gamma)),
-            theta: estimator.theta0,
-            rate: ParamVector::zeros(),
-            bounds: estimator.bounds,
-            scale: estimator.scale,
-            rate_limit: estimator.rate_limit,
-        })
+        Self::Gradient(GradientAdaptation::new(settings, estimator))
+    }
+
+    /// `beta^` and its rate when `beta` is estimated on its own (direct ARC); `None` when it is
+    /// computed from `theta^` (23).
+    pub fn beta(&self) -> Option<(&BetaVector, &BetaVector)> {
+        match self {
+            Self::Gradient(g) => Some((&g.beta, &g.rate)),
+            _ => None,
+        }
     }
 
     /// Current estimate and its rate.
@@ -94,7 +127,7 @@ impl Adaptation {
             Self::LeastSquares { estimator, .. } => {
                 (estimator.theta_hat(), estimator.theta_hat_rate())
             }
-            Self::Gradient(g) => (g.theta, g.rate),
+            Self::Gradient(g) => (theta_part(&g.beta), theta_part(&g.rate)),
             Self::Fixed { theta } => (*theta, ParamVector::zeros()),
         }
     }
@@ -117,7 +150,7 @@ impl Adaptation {
                 }
             }
             Self::Gradient(g) => {
-                let e = g.gamma.diagonal();
+                let e = g.gamma;
                 AdaptationReport {
                     gamma_min_eigenvalue: e.min(),
                     gamma_max_eigenvalue: e.max(),
@@ -128,16 +161,26 @@ impl Adaptation {
         }
     }
 
-    /// The direct update from the step-1 adaptation function `tau = phi2^T z2`, run after the
-    /// control law (its rate enters the next sample's `(I PLd')c`). No-op for the others.
-    pub fn update_direct(&mut self, tau: &ParamVector, dt: f64, report: &mut AdaptationReport) {
+    /// The direct update `beta^' = Proj(sat(Gamma tau))` from the adaptation function `tau`
+    /// (in `beta` coordinates), run after the control law: its rate enters the next sample's
+    /// `(I PLd')c` and `phi3` (a one-sample lag that breaks the algebraic loop
+    /// `tau -> beta^' -> (I PLd')c -> QLd -> tau`). The rate limit (12) acts on the norm scaled
+    /// by `beta`'s scale; the projection (11) is the diagonal-`Gamma` one. No-op for the others.
+    pub fn update_direct(&mut self, tau: &BetaVector, dt: f64, report: &mut AdaptationReport) {
         if let Self::Gradient(g) = self {
-            let sat = saturate_rate(&(g.gamma * tau), &g.scale, g.rate_limit);
-            let proj = project(&g.bounds, &g.theta, &sat.rate, &g.gamma);
-            g.rate = proj.rate;
-            g.theta = g.bounds.clamp(&(g.theta + proj.rate * dt));
-            report.projection_active = proj.active;
-            report.rate_limited = sat.limited;
+            let mut rate = g.gamma.component_mul(tau);
+            let norm = rate.component_div(&g.scale).norm();
+            report.rate_limited = norm > g.rate_limit || !norm.is_finite();
+            if report.rate_limited {
+                rate *= if norm.is_finite() {
+                    g.rate_limit / norm
+                } else {
+                    0.0
+                };
+            }
+            report.projection_active = g.bounds.project(&g.beta, &mut rate);
+            g.rate = rate;
+            g.beta = g.bounds.clamp(&(g.beta + rate * dt));
         }
     }
 }

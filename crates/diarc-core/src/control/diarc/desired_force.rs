@@ -5,7 +5,7 @@
 //! `J^T PLd = M^ qr'' + C^ qr' + G^ - theta2^ - dc - K2 z2 - Ks2 z2` with `M^ = Mc + ML theta1^`
 //! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`.
 
-use nalgebra::{Vector3, Vector4};
+use nalgebra::{Matrix3, Vector3, Vector4};
 
 use super::gains::DiarcGains;
 use num_dual::Dual64;
@@ -49,6 +49,46 @@ pub(crate) struct StepOne<T: Scalar> {
 /// Smallest moment arm magnitude the inversion divides by (m/rad): far below the default
 /// arm's 0.115 m, it only keeps a wild measurement from dividing by zero.
 const MIN_MOMENT_ARM: f64 = 1e-3;
+
+/// The moment arms `J` (m/rad) at `q`, kept at least [`MIN_MOMENT_ARM`] in magnitude.
+#[inline(always)]
+pub(crate) fn guarded_moment_arms<T: Scalar>(
+    geometry: &[CylinderGeometry; 3],
+    q: &Vector3<T>,
+) -> Vector3<T> {
+    moment_arms(geometry, q).map(|v| {
+        let floor = T::c(MIN_MOMENT_ARM);
+        if v.abs() < floor {
+            if v < T::zero() { -floor } else { floor }
+        } else {
+            v
+        }
+    })
+}
+
+/// `Pv = dPLd/dq'` (N s/rad), closed form: `q'` enters (14) through `z2 = q' - qr'`,
+/// `qr'' = qd'' - k1 (q' - qd')` and `C(q, q') qr'`, so
+/// `J Pv = -M^ diag(k1) + C(q, qr') - diag(K2 + Ks2)`, using `C(q, a) b = C(q, b) a`
+/// (`C` is built from the Christoffel symbols, symmetric in their two velocity indices).
+/// `split` is the model at `q` (its `C` unused), `kin` the kinematics at `q`, `j` the guarded
+/// moment arms ([`guarded_moment_arms`]) at `q`, `qr_dot` (rad/s).
+pub(crate) fn pld_velocity_jacobian(
+    arm: &ArmModel,
+    gains: &DiarcGains,
+    kin: &ArmKinematics<f64>,
+    split: &PayloadSplit<f64>,
+    theta1: f64,
+    j: &Vector3<f64>,
+    qr_dot: &Vector3<f64>,
+) -> Matrix3<f64> {
+    let (cc, cl) = coriolis_split(arm, kin, qr_dot);
+    let mut jpv =
+        cc + cl * theta1 - split.mass_matrix(theta1) * Matrix3::from_diagonal(&gains.k1.into());
+    for i in 0..3 {
+        jpv[(i, i)] -= gains.k2[i] + gains.ks2[i];
+    }
+    Matrix3::from_fn(|r, c| jpv[(r, c)] / j[r])
+}
 
 /// Evaluate step 1, (13)-(15) with the robust term of (18), the model at `(q, q')` included
 /// in the pass (the reference the controller's [`step_one_split_seed`] is tested against).
@@ -107,14 +147,7 @@ fn step_one_with_split<T: Scalar>(
     let model_torque =
         m * qr_ddot + c * qr_dot + extra(&qr_dot) + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
-    let j = moment_arms(geometry, &x.q).map(|v| {
-        let floor = T::c(MIN_MOMENT_ARM);
-        if v.abs() < floor {
-            if v < T::zero() { -floor } else { floor }
-        } else {
-            v
-        }
-    });
+    let j = guarded_moment_arms(geometry, &x.q);
     let pld_robust = robust_torque.component_div(&j);
     let pld = (model_torque + robust_torque).component_div(&j);
     StepOne {

@@ -32,6 +32,9 @@ pub(crate) struct StepTwoInputs {
 
 /// What step 2 computes.
 pub(crate) struct StepTwo {
+    /// `be (QLda - (A1^2/V1 + A2^2/V2) J q')` (N/s): the `PL'` the adaptive part commands,
+    /// `[-J z2 + (I PLd')c - 1/2 I^' z3 - Ic K3 z3] / I^` (29).
+    pub pl_rate_adaptive: Vector3<f64>,
     pub qld: Vector3<f64>,
     pub qld_robust: Vector3<f64>,
     pub command_unsaturated: Vector3<f64>,
@@ -42,6 +45,7 @@ pub(crate) struct StepTwo {
 pub(crate) fn step_two(h: &HydraulicParams, gains: &DiarcGains, x: &StepTwoInputs) -> StepTwo {
     let be = h.bulk_modulus;
     let mut out = StepTwo {
+        pl_rate_adaptive: Vector3::zeros(),
         qld: Vector3::zeros(),
         qld_robust: Vector3::zeros(),
         command_unsaturated: Vector3::zeros(),
@@ -56,6 +60,7 @@ pub(crate) fn step_two(h: &HydraulicParams, gains: &DiarcGains, x: &StepTwoInput
             - 0.5 * x.det_rate * x.z3[i]
             - x.det_links * gains.k3[i] * x.z3[i];
         let qlda = compressibility * x.moment_arm[i] * x.q_dot[i] + bracket / (x.det * be);
+        out.pl_rate_adaptive[i] = bracket / x.det;
         let qlds = -gains.ks3 * x.z3[i] / be;
         let qld = qlda + qlds;
         let sign = if qld >= 0.0 { 1.0 } else { -1.0 };

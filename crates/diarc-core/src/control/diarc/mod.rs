@@ -9,12 +9,17 @@
 //! `I^ = |M^|` this is exactly `(I PLd')c` of (27), since `adjM^ = I^ M^^-1`.
 //!
 //! The same law with other adaptations gives the baselines: `Adaptation::Fixed` is the
-//! deterministic robust controller, `Adaptation::Gradient` the direct ARC.
+//! deterministic robust controller, `Adaptation::Gradient` the direct ARC, which estimates the
+//! overparametrised `beta` (23) on its own: step 1 uses its `theta` entries, step 2 the whole
+//! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), [`phi3`]), and
+//! `tau = E phi2^T z2 + phi3^T z3` from `V3 + 1/2 beta~^T Gamma^-1 beta~`.
 
 mod adaptation;
+mod beta;
 mod desired_force;
 mod flow_command;
 mod gains;
+mod phi3;
 
 pub use adaptation::GradientSettings;
 pub use gains::DiarcGains;
@@ -25,8 +30,12 @@ use nalgebra::{Matrix3x4, Vector3, Vector4};
 use num_dual::Dual64;
 
 use self::adaptation::AdaptationReport;
-use self::desired_force::{StepOneInputs, step_one_split_seed};
+use self::beta::embed_theta;
+use self::desired_force::{
+    StepOneInputs, guarded_moment_arms, pld_velocity_jacobian, step_one_split_seed,
+};
 use self::flow_command::{StepTwoInputs, step_two};
+use self::phi3::BetaModel;
 use super::interface::{
     ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
     reference_is_finite,
@@ -52,6 +61,9 @@ pub struct DiarcController {
     /// Fast dynamic compensation torque `dc` (N m) and its last rate (N m/s).
     dc: JointVector,
     dc_rate: JointVector,
+    /// Test knob: the share of `phi3^T z3` in direct ARC's `tau` (1).
+    #[cfg(test)]
+    phi3_share: f64,
 }
 
 fn dual3(x: &Vector3<f64>, dx: &Vector3<f64>) -> Vector3<Dual64> {
@@ -79,6 +91,8 @@ impl DiarcController {
             adaptation,
             dc: JointVector::zeros(),
             dc_rate: JointVector::zeros(),
+            #[cfg(test)]
+            phi3_share: 1.0,
         }
     }
 
@@ -134,16 +148,25 @@ impl DiarcController {
         let (theta, theta_rate) = self.adaptation.estimate();
         let tn = Vector3::new(theta[1], theta[2], theta[3]);
 
-        // q''^ from the estimated model (no acceleration measurement).
-        let m_hat = split.mass_matrix(theta[0]);
-        let accel_torque =
-            joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
-                + tn
-                + self.dc;
-        let q_ddot_hat = m_hat
-            .cholesky()
-            .map(|c| c.solve(&accel_torque))
-            .unwrap_or_else(JointVector::zeros);
+        // q''^ from the estimated model (no acceleration measurement): from theta^ (DIARC,
+        // robust), or, for direct ARC, `I^ q''^` (21) in the overparametrised beta^ (23).
+        let beta_model = self
+            .adaptation
+            .beta()
+            .map(|(beta, _)| (BetaModel::new(&split_dual, &m.q_dot), *beta));
+        let q_ddot_hat = if let Some((bm, beta)) = &beta_model {
+            bm.det_times_acceleration(beta, &(joint_torque + self.dc)) / bm.det(beta)
+        } else {
+            let accel_torque =
+                joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
+                    + tn
+                    + self.dc;
+            split
+                .mass_matrix(theta[0])
+                .cholesky()
+                .map(|c| c.solve(&accel_torque))
+                .unwrap_or_else(JointVector::zeros)
+        };
 
         // Step 1 and its total derivative in one dual pass.
         let x = StepOneInputs {
@@ -167,9 +190,14 @@ impl DiarcController {
         let pld = s1.pld.map(|d| d.re);
         let z2 = s1.z2.map(|d| d.re);
         // I^ and I^' = dI/dq q' at fixed theta^ (q carries q' as its derivative part).
-        let det_dual = determinant(&(s1.split.mc + s1.split.ml * Dual64::from(theta[0])));
-        let det_links = determinant(&split.mc);
+        let (det, det_rate, det_links) = if let Some((bm, beta)) = &beta_model {
+            (bm.det(beta), bm.det_rate(beta), bm.det_links())
+        } else {
+            let d = determinant(&(s1.split.mc + s1.split.ml * Dual64::from(theta[0])));
+            (d.re, d.eps, determinant(&split.mc))
+        };
         let z3 = pl - pld;
+        let pld_rate = s1.pld.map(|d| d.eps);
         let s2 = step_two(
             h,
             &self.gains,
@@ -181,23 +209,49 @@ impl DiarcController {
                 moment_arm: j,
                 z2,
                 z3,
-                ipld_dot_calc: s1.pld.map(|d| d.eps) * det_dual.re,
-                det: det_dual.re,
-                det_rate: det_dual.eps,
+                ipld_dot_calc: pld_rate * det,
+                det,
+                det_rate,
                 det_links,
             },
         );
 
-        // Direct parts: the gradient law's tau = phi2^T z2, phi2 = [-(ML qr'' + CL qr' + GL), I3],
-        // and the fast dynamic compensation dc' = gamma z2 (bounded).
-        let k1 = Vector3::from(self.gains.k1);
-        let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
-        let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
-        let mut phi2 = Matrix3x4::zeros();
-        phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
-        phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
-        self.adaptation
-            .update_direct(&(phi2.transpose() * z2), dt, &mut report);
+        // Direct parts: phi2 = [-(ML qr'' + CL qr' + GL), I3] (17); the gradient law's
+        // tau = E phi2^T z2 + phi3^T z3 (31), and the fast dynamic compensation dc' = gamma z2.
+        if let Some((bm, beta)) = &beta_model {
+            let k1 = Vector3::from(self.gains.k1);
+            let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
+            let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
+            let mut phi2 = Matrix3x4::zeros();
+            phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
+            phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
+            let pv = pld_velocity_jacobian(
+                &self.arm,
+                &self.gains,
+                &kin,
+                &split,
+                beta[0],
+                &guarded_moment_arms(&self.geometry, &m.q),
+                &qr_dot,
+            );
+            // The pass was along (q', q''^, theta^', 1): remove its q''^ share.
+            let pld_rate_known = pld_rate - pv * q_ddot_hat;
+            let phi3 = bm.phi3(
+                &s2.pl_rate_adaptive,
+                &pld_rate_known,
+                &pv,
+                &joint_torque,
+                &z3,
+            );
+            #[allow(unused_mut)]
+            let mut phi3_tau = phi3.transpose() * z3;
+            #[cfg(test)]
+            {
+                phi3_tau *= self.phi3_share;
+            }
+            let tau = embed_theta(&(phi2.transpose() * z2)) + phi3_tau;
+            self.adaptation.update_direct(&tau, dt, &mut report);
+        }
         if self.gains.fast_compensation_gain > 0.0 {
             let bound = self.gains.fast_compensation_max;
             let next = (self.dc + z2 * (self.gains.fast_compensation_gain * dt))
@@ -255,5 +309,9 @@ impl Controller for DiarcController {
     }
 }
 
+#[cfg(test)]
+mod lyapunov_tests;
+#[cfg(test)]
+mod phi3_tests;
 #[cfg(test)]
 mod tests;
