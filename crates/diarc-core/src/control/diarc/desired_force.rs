@@ -42,8 +42,6 @@ pub(crate) struct StepOne<T: Scalar> {
     pub pld: Vector3<T>,
     /// Its robust part `PLds = -Ks2 z2 / J` (N).
     pub pld_robust: Vector3<T>,
-    /// The model at `(q, q')`.
-    pub split: PayloadSplit<T>,
 }
 
 /// Smallest moment arm magnitude the inversion divides by (m/rad): far below the default
@@ -70,20 +68,15 @@ pub(crate) fn guarded_moment_arms<T: Scalar>(
 /// `qr'' = qd'' - k1 (q' - qd')` and `C(q, q') qr'`, so
 /// `J Pv = -M^ diag(k1) + C(q, qr') - diag(K2 + Ks2)`, using `C(q, a) b = C(q, b) a`
 /// (`C` is built from the Christoffel symbols, symmetric in their two velocity indices).
-/// `split` is the model at `q` (its `C` unused), `kin` the kinematics at `q`, `j` the guarded
-/// moment arms ([`guarded_moment_arms`]) at `q`, `qr_dot` (rad/s).
+/// `m_hat = M^` (kg m^2) and `c_qr = C^(q, qr')` (kg m^2/s) at `theta1^`, `j` the guarded moment
+/// arms ([`guarded_moment_arms`], m/rad).
 pub(crate) fn pld_velocity_jacobian(
-    arm: &ArmModel,
     gains: &DiarcGains,
-    kin: &ArmKinematics<f64>,
-    split: &PayloadSplit<f64>,
-    theta1: f64,
+    m_hat: &Matrix3<f64>,
+    c_qr: &Matrix3<f64>,
     j: &Vector3<f64>,
-    qr_dot: &Vector3<f64>,
 ) -> Matrix3<f64> {
-    let (cc, cl) = coriolis_split(arm, kin, qr_dot);
-    let mut jpv =
-        cc + cl * theta1 - split.mass_matrix(theta1) * Matrix3::from_diagonal(&gains.k1.into());
+    let mut jpv = c_qr - m_hat * Matrix3::from_diagonal(&gains.k1.into());
     for i in 0..3 {
         jpv[(i, i)] -= gains.k2[i] + gains.ks2[i];
     }
@@ -100,38 +93,47 @@ pub(crate) fn step_one<T: Scalar>(
     x: &StepOneInputs<T>,
 ) -> StepOne<T> {
     let split = payload_split(arm, &x.q, &x.q_dot);
-    step_one_with_split(geometry, gains, x, split, |_| Vector3::zeros())
+    step_one_with_split(geometry, gains, x, &split, Vector3::zeros())
 }
 
 /// Step 1 in one dual pass whose model `split` was evaluated with the `q'` seed zeroed (so its
 /// real parts can be used before `q''^` is known): the missing `q'` direction of `C(q, q') qr'`
-/// is `C(q, q'') qr'` since `C` is linear in `q'`; `c_rate` is that `C(q, q''^)` (kg m^2/s) at
-/// `theta1^`, `kin` the real kinematics at `q`. Exactly [`step_one`]'s result along the same
-/// seeds (property-tested).
+/// is `C(q, q''^) qr'` since `C` is linear in `q'`, computed at the real kinematics `kin` at `q`;
+/// or, when the caller has `c_qr = C^(q, qr')` (kg m^2/s, at `theta1^`) already, `c_qr q''^`
+/// (the Christoffel symmetry `C(q, a) b = C(q, b) a`). Exactly [`step_one`]'s result along the
+/// same seeds (property-tested).
 pub(crate) fn step_one_split_seed(
     arm: &ArmModel,
     geometry: &[CylinderGeometry; 3],
     gains: &DiarcGains,
     x: &StepOneInputs<Dual64>,
-    split: PayloadSplit<Dual64>,
+    split: &PayloadSplit<Dual64>,
     kin: &ArmKinematics<f64>,
+    c_qr: Option<&Matrix3<f64>>,
 ) -> StepOne<Dual64> {
     let q_ddot = x.q_dot.map(|d| d.eps);
-    let (cc, cl) = coriolis_split(arm, kin, &q_ddot);
-    let c_rate = cc + cl * x.theta[0].re;
-    step_one_with_split(geometry, gains, x, split, |qr_dot| {
-        (c_rate * qr_dot.map(|d| d.re)).map(|v| Dual64::new(0.0, v))
-    })
+    let rate = match c_qr {
+        Some(c) => c * q_ddot,
+        None => {
+            let (cc, cl) = coriolis_split(arm, kin, &q_ddot);
+            // qr' = qd' - k1 (q - qd) (13), the real part of step 1's.
+            let re = |v: &Vector3<Dual64>| v.map(|d| d.re);
+            let qr_dot =
+                re(&x.qd_dot) - Vector3::from(gains.k1).component_mul(&(re(&x.q) - re(&x.qd)));
+            (cc + cl * x.theta[0].re) * qr_dot
+        }
+    };
+    step_one_with_split(geometry, gains, x, split, rate.map(|v| Dual64::new(0.0, v)))
 }
 
-/// Step 1 from the model `split` at `(q, q')`; `extra(qr')` (N m) is added to the model torque.
+/// Step 1 from the model `split` at `(q, q')`; `extra` (N m) is added to the model torque.
 #[inline(always)]
 fn step_one_with_split<T: Scalar>(
     geometry: &[CylinderGeometry; 3],
     gains: &DiarcGains,
     x: &StepOneInputs<T>,
-    split: PayloadSplit<T>,
-    extra: impl FnOnce(&Vector3<T>) -> Vector3<T>,
+    split: &PayloadSplit<T>,
+    extra: Vector3<T>,
 ) -> StepOne<T> {
     let k1 = Vector3::from(gains.k1).map(T::c);
     let z1 = x.q - x.qd;
@@ -144,8 +146,7 @@ fn step_one_with_split<T: Scalar>(
     let tn = Vector3::new(x.theta[1], x.theta[2], x.theta[3]);
     let k2 = Vector3::from(gains.k2).map(T::c);
     let ks2 = Vector3::from(gains.ks2).map(T::c);
-    let model_torque =
-        m * qr_ddot + c * qr_dot + extra(&qr_dot) + g - tn - x.dc - k2.component_mul(&z2);
+    let model_torque = m * qr_ddot + c * qr_dot + extra + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
     let j = guarded_moment_arms(geometry, &x.q);
     let pld_robust = robust_torque.component_div(&j);
@@ -155,6 +156,5 @@ fn step_one_with_split<T: Scalar>(
         z2,
         pld,
         pld_robust,
-        split,
     }
 }

@@ -43,7 +43,8 @@ use super::interface::{
 use super::regression::RegressionInputs;
 use super::trajectory::Reference;
 use crate::arm::{
-    ArmKinematics, ArmModel, PayloadSplit, determinant, payload_split_with_kinematics,
+    ArmKinematics, ArmModel, PayloadSplit, adjugate, coriolis_split, determinant,
+    payload_split_with_kinematics,
 };
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, extensions};
 use crate::{JointVector, ParamVector};
@@ -147,25 +148,46 @@ impl DiarcController {
         let mut report: AdaptationReport = self.adaptation.update_indirect(&regression, dt);
         let (theta, theta_rate) = self.adaptation.estimate();
         let tn = Vector3::new(theta[1], theta[2], theta[3]);
+        let k1 = Vector3::from(self.gains.k1);
+        let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
+        let kin = ArmKinematics {
+            rotation: kin_dual.rotation.map(|r| r.map(|d| d.re)),
+            origin: kin_dual.origin.map(|v| v.map(|d| d.re)),
+            axis: kin_dual.axis.map(|v| v.map(|d| d.re)),
+            com: kin_dual.com.map(|v| v.map(|d| d.re)),
+            inertia_world: kin_dual.inertia_world.map(|r| r.map(|d| d.re)),
+            payload: kin_dual.payload.map(|d| d.re),
+        };
 
-        // q''^ from the estimated model (no acceleration measurement): from theta^ (DIARC,
-        // robust), or, for direct ARC, `I^ q''^` (21) in the overparametrised beta^ (23).
-        let beta_model = self
-            .adaptation
-            .beta()
-            .map(|(beta, _)| (BetaModel::new(&split_dual, &m.q_dot), *beta));
-        let q_ddot_hat = if let Some((bm, beta)) = &beta_model {
-            bm.det_times_acceleration(beta, &(joint_torque + self.dc)) / bm.det(beta)
+        // q''^ from the estimated model (no acceleration measurement), I^ = |M^| and
+        // I^' = dI/dq q' at fixed theta^: from theta^ (DIARC, robust) with adj(M^) = I^ M^^-1
+        // (4) and Jacobi's formula I^' = tr(adj(M^) M^'); or, for direct ARC, in the
+        // overparametrised beta^ (23), `I^ q''^` of (21) (see `phi3`).
+        let m_hat = split.mass_matrix(theta[0]);
+        let direct = self.adaptation.beta().map(|(beta, _)| {
+            let bm = BetaModel::new(&split_dual, &m.q_dot);
+            // C^(q, qr'), for step 1's q''^ direction (Christoffel symmetry) and dPLd/dq'.
+            let (cc, cl) = coriolis_split(&self.arm, &kin, &qr_dot);
+            (bm, *beta, cc + cl * theta[0])
+        });
+        let (q_ddot_hat, det, det_rate, det_links) = if let Some((bm, beta, _)) = &direct {
+            let det = bm.det(beta);
+            let q_ddot = bm.det_times_acceleration(beta, &(joint_torque + self.dc)) / det;
+            (q_ddot, det, bm.det_rate(beta), bm.det_links())
         } else {
             let accel_torque =
                 joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
                     + tn
                     + self.dc;
-            split
-                .mass_matrix(theta[0])
-                .cholesky()
-                .map(|c| c.solve(&accel_torque))
-                .unwrap_or_else(JointVector::zeros)
+            let adj = adjugate(&m_hat);
+            let det = (0..3).map(|k| m_hat[(0, k)] * adj[(k, 0)]).sum::<f64>();
+            let m_rate = split_dual.mc.map(|d| d.eps) + split_dual.ml.map(|d| d.eps) * theta[0];
+            let q_ddot = if det > 0.0 {
+                adj * accel_torque / det
+            } else {
+                JointVector::zeros()
+            };
+            (q_ddot, det, (adj * m_rate).trace(), determinant(&split.mc))
         };
 
         // Step 1 and its total derivative in one dual pass.
@@ -178,24 +200,18 @@ impl DiarcController {
             qd_dot: dual3(&r.qd_dot, &r.qd_ddot),
             qd_ddot: dual3(&r.qd_ddot, &r.qd_dddot),
         };
-        let kin = ArmKinematics {
-            rotation: kin_dual.rotation.map(|r| r.map(|d| d.re)),
-            origin: kin_dual.origin.map(|v| v.map(|d| d.re)),
-            axis: kin_dual.axis.map(|v| v.map(|d| d.re)),
-            com: kin_dual.com.map(|v| v.map(|d| d.re)),
-            inertia_world: kin_dual.inertia_world.map(|r| r.map(|d| d.re)),
-            payload: kin_dual.payload.map(|d| d.re),
-        };
-        let s1 = step_one_split_seed(&self.arm, &self.geometry, &self.gains, &x, split_dual, &kin);
+        let c_qr = direct.as_ref().map(|d| &d.2);
+        let s1 = step_one_split_seed(
+            &self.arm,
+            &self.geometry,
+            &self.gains,
+            &x,
+            &split_dual,
+            &kin,
+            c_qr,
+        );
         let pld = s1.pld.map(|d| d.re);
         let z2 = s1.z2.map(|d| d.re);
-        // I^ and I^' = dI/dq q' at fixed theta^ (q carries q' as its derivative part).
-        let (det, det_rate, det_links) = if let Some((bm, beta)) = &beta_model {
-            (bm.det(beta), bm.det_rate(beta), bm.det_links())
-        } else {
-            let d = determinant(&(s1.split.mc + s1.split.ml * Dual64::from(theta[0])));
-            (d.re, d.eps, determinant(&split.mc))
-        };
         let z3 = pl - pld;
         let pld_rate = s1.pld.map(|d| d.eps);
         let s2 = step_two(
@@ -218,22 +234,14 @@ impl DiarcController {
 
         // Direct parts: phi2 = [-(ML qr'' + CL qr' + GL), I3] (17); the gradient law's
         // tau = E phi2^T z2 + phi3^T z3 (31), and the fast dynamic compensation dc' = gamma z2.
-        if let Some((bm, beta)) = &beta_model {
-            let k1 = Vector3::from(self.gains.k1);
-            let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
+        if let Some((bm, beta, c_qr)) = &direct {
             let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
             let mut phi2 = Matrix3x4::zeros();
             phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
             phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
-            let pv = pld_velocity_jacobian(
-                &self.arm,
-                &self.gains,
-                &kin,
-                &split,
-                beta[0],
-                &guarded_moment_arms(&self.geometry, &m.q),
-                &qr_dot,
-            );
+            let j_guarded = guarded_moment_arms(&self.geometry, &m.q);
+            let pv =
+                pld_velocity_jacobian(&self.gains, &split.mass_matrix(beta[0]), c_qr, &j_guarded);
             // The pass was along (q', q''^, theta^', 1): remove its q''^ share.
             let pld_rate_known = pld_rate - pv * q_ddot_hat;
             let phi3 = bm.phi3(

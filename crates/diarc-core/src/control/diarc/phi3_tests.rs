@@ -83,7 +83,13 @@ proptest! {
         let qd = q + v3(err);
         let qr_dot = inputs(&q_ddot_hat).qd_dot.map(|d| d.re) - k1.component_mul(&(q - qd));
         let kin = forward_kinematics(&arm, &q);
-        let pv = pld_velocity_jacobian(&arm, &gains, &kin, &split, theta_hat[0], &guarded_moment_arms(&geometry, &q), &qr_dot);
+        let (cc, cl) = crate::arm::coriolis_split(&arm, &kin, &qr_dot);
+        let pv = pld_velocity_jacobian(
+            &gains,
+            &split.mass_matrix(theta_hat[0]),
+            &(cc + cl * theta_hat[0]),
+            &guarded_moment_arms(&geometry, &q),
+        );
         let phi3 = bm.phi3(&w_cmd, &(pld_rate - pv * q_ddot_hat), &pv, &joint_torque, &z3);
 
         // The truth: I, I', q'' and PLd' from the true model (LU solve, determinant, dual pass).

@@ -85,7 +85,14 @@ proptest! {
         let (split, kin) = crate::arm::payload_split_with_kinematics(&arm, &dual.q, &zero_seed);
         let kin_re = crate::arm::forward_kinematics(&arm, &base.q);
         prop_assert!((kin.payload.map(|d| d.re) - kin_re.payload).norm() == 0.0);
-        let seeded = super::desired_force::step_one_split_seed(&arm, &geometry, &gains, &dual, split, &kin_re);
+        let seeded = super::desired_force::step_one_split_seed(&arm, &geometry, &gains, &dual, &split, &kin_re, None);
+        // The same with C(q, qr') supplied (the Christoffel symmetry C(q, a) b = C(q, b) a).
+        let qr_dot = base.qd_dot - Vector3::from(gains.k1).component_mul(&(base.q - base.qd));
+        let (cc, cl) = crate::arm::coriolis_split(&arm, &kin_re, &qr_dot);
+        let c_qr = cc + cl * base.theta[0];
+        let swapped = super::desired_force::step_one_split_seed(&arm, &geometry, &gains, &dual, &split, &kin_re, Some(&c_qr));
+        let (sw, se0) = (swapped.pld.map(|d| d.eps), seeded.pld.map(|d| d.eps));
+        prop_assert!((sw - se0).norm() <= 1e-10 * (1.0 + se0.norm()), "C(q, qr') q''^ {sw} vs C(q, q''^) qr' {se0}");
         let full = step_one(&arm, &geometry, &gains, &dual);
         let (se, fe) = (seeded.pld.map(|d| d.eps), full.pld.map(|d| d.eps));
         prop_assert!((se - fe).norm() <= 1e-10 * (1.0 + fe.norm()), "split seed {se} vs full {fe}");
