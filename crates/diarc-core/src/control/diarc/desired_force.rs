@@ -158,3 +158,30 @@ fn step_one_with_split<T: Scalar>(
         pld_robust,
     }
 }
+
+/// The real parts of a model split evaluated in dual numbers.
+#[inline(always)]
+pub(crate) fn real_split(d: &PayloadSplit<Dual64>) -> PayloadSplit<f64> {
+    let re = |m: &Matrix3<Dual64>| m.map(|x| x.re);
+    PayloadSplit {
+        mc: re(&d.mc),
+        ml: re(&d.ml),
+        cc: re(&d.cc),
+        cl: re(&d.cl),
+        gc: d.gc.map(|x| x.re),
+        gl: d.gl.map(|x| x.re),
+    }
+}
+
+/// The real parts of kinematics evaluated in dual numbers.
+#[inline(always)]
+pub(crate) fn real_kinematics(k: &ArmKinematics<Dual64>) -> ArmKinematics<f64> {
+    ArmKinematics {
+        rotation: k.rotation.map(|r| r.map(|d| d.re)),
+        origin: k.origin.map(|v| v.map(|d| d.re)),
+        axis: k.axis.map(|v| v.map(|d| d.re)),
+        com: k.com.map(|v| v.map(|d| d.re)),
+        inertia_world: k.inertia_world.map(|r| r.map(|d| d.re)),
+        payload: k.payload.map(|d| d.re),
+    }
+}

@@ -11,7 +11,7 @@
 //! The same law with other adaptations gives the baselines: `Adaptation::Fixed` is the
 //! deterministic robust controller, `Adaptation::Gradient` the direct ARC, which estimates the
 //! overparametrised `beta` (23) on its own: step 1 uses its `theta` entries, step 2 the whole
-//! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), [`phi3`]), and
+//! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), module `phi3`), and
 //! `tau = E phi2^T z2 + phi3^T z3` from `V3 + 1/2 beta~^T Gamma^-1 beta~`.
 
 mod adaptation;
@@ -26,26 +26,22 @@ pub use gains::DiarcGains;
 
 pub(crate) use adaptation::Adaptation;
 
-use nalgebra::{Matrix3x4, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 use num_dual::Dual64;
 
 use self::adaptation::AdaptationReport;
-use self::beta::embed_theta;
 use self::desired_force::{
-    StepOneInputs, guarded_moment_arms, pld_velocity_jacobian, step_one_split_seed,
+    StepOneInputs, guarded_moment_arms, real_kinematics, real_split, step_one_split_seed,
 };
 use self::flow_command::{StepTwoInputs, step_two};
-use self::phi3::BetaModel;
+use self::phi3::{BetaModel, DirectArcSignals};
 use super::interface::{
     ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
     reference_is_finite,
 };
 use super::regression::RegressionInputs;
 use super::trajectory::Reference;
-use crate::arm::{
-    ArmKinematics, ArmModel, PayloadSplit, adjugate, coriolis_split, determinant,
-    payload_split_with_kinematics,
-};
+use crate::arm::{ArmModel, adjugate, coriolis_split, determinant, payload_split_with_kinematics};
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, extensions};
 use crate::{JointVector, ParamVector};
 
@@ -123,14 +119,7 @@ impl DiarcController {
             &q_dual,
             &m.q_dot.map(|v| Dual64::new(v, 0.0)),
         );
-        let split = PayloadSplit {
-            mc: split_dual.mc.map(|d| d.re),
-            ml: split_dual.ml.map(|d| d.re),
-            cc: split_dual.cc.map(|d| d.re),
-            cl: split_dual.cl.map(|d| d.re),
-            gc: split_dual.gc.map(|d| d.re),
-            gl: split_dual.gl.map(|d| d.re),
-        };
+        let (split, kin) = (real_split(&split_dual), real_kinematics(&kin_dual));
         let j = crate::hydraulics::moment_arms(&self.geometry, &m.q);
         let joint_torque = j.component_mul(&pl);
         let regression = RegressionInputs {
@@ -150,14 +139,6 @@ impl DiarcController {
         let tn = Vector3::new(theta[1], theta[2], theta[3]);
         let k1 = Vector3::from(self.gains.k1);
         let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
-        let kin = ArmKinematics {
-            rotation: kin_dual.rotation.map(|r| r.map(|d| d.re)),
-            origin: kin_dual.origin.map(|v| v.map(|d| d.re)),
-            axis: kin_dual.axis.map(|v| v.map(|d| d.re)),
-            com: kin_dual.com.map(|v| v.map(|d| d.re)),
-            inertia_world: kin_dual.inertia_world.map(|r| r.map(|d| d.re)),
-            payload: kin_dual.payload.map(|d| d.re),
-        };
 
         // q''^ from the estimated model (no acceleration measurement), I^ = |M^| and
         // I^' = dI/dq q' at fixed theta^: from theta^ (DIARC, robust) with adj(M^) = I^ M^^-1
@@ -235,30 +216,27 @@ impl DiarcController {
         // Direct parts: phi2 = [-(ML qr'' + CL qr' + GL), I3] (17); the gradient law's
         // tau = E phi2^T z2 + phi3^T z3 (31), and the fast dynamic compensation dc' = gamma z2.
         if let Some((bm, beta, c_qr)) = &direct {
-            let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
-            let mut phi2 = Matrix3x4::zeros();
-            phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
-            phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
-            let j_guarded = guarded_moment_arms(&self.geometry, &m.q);
-            let pv =
-                pld_velocity_jacobian(&self.gains, &split.mass_matrix(beta[0]), c_qr, &j_guarded);
-            // The pass was along (q', q''^, theta^', 1): remove its q''^ share.
-            let pld_rate_known = pld_rate - pv * q_ddot_hat;
-            let phi3 = bm.phi3(
-                &s2.pl_rate_adaptive,
-                &pld_rate_known,
-                &pv,
-                &joint_torque,
-                &z3,
+            let (step_one_share, phi3_share) = bm.adaptation_function(
+                &self.gains,
+                &DirectArcSignals {
+                    split: &split,
+                    theta1: beta[0],
+                    c_qr,
+                    moment_arm: guarded_moment_arms(&self.geometry, &m.q),
+                    qr_dot,
+                    qr_ddot: r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot)),
+                    q_ddot_hat,
+                    pld_rate,
+                    pl_rate_adaptive: s2.pl_rate_adaptive,
+                    joint_torque,
+                    z2,
+                    z3,
+                },
             );
-            #[allow(unused_mut)]
-            let mut phi3_tau = phi3.transpose() * z3;
             #[cfg(test)]
-            {
-                phi3_tau *= self.phi3_share;
-            }
-            let tau = embed_theta(&(phi2.transpose() * z2)) + phi3_tau;
-            self.adaptation.update_direct(&tau, dt, &mut report);
+            let phi3_share = phi3_share * self.phi3_share;
+            self.adaptation
+                .update_direct(&(step_one_share + phi3_share), dt, &mut report);
         }
         if self.gains.fast_compensation_gain > 0.0 {
             let bound = self.gains.fast_compensation_max;

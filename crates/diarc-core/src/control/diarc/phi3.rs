@@ -23,14 +23,40 @@
 //! `phi3_(theta1^m theta2) = -Pv A_m` (m = 0, 1, 2; a 3 x 3 block each).
 //! (The paper books `Ptheta theta^'` outside `phi3`; `theta^'` is known, so it is inside here.)
 
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, Matrix3x4, SMatrix, Vector3};
 use num_dual::Dual64;
 
-use super::beta::{BetaVector, N_BETA};
+use super::beta::{BetaVector, N_BETA, embed_theta};
+use super::desired_force::pld_velocity_jacobian;
+use super::gains::DiarcGains;
 use crate::arm::{PayloadSplit, adjugate_coefficients, determinant_coefficients};
 
 /// `phi3` (31): 3 x 12, units N/s per unit of each `beta` entry times the determinant's units.
 pub(crate) type Phi3 = SMatrix<f64, 3, N_BETA>;
+
+/// What the direct-ARC adaptation function needs from one step of the law.
+pub(crate) struct DirectArcSignals<'a> {
+    /// The model at `(q, q')` (real parts).
+    pub split: &'a PayloadSplit<f64>,
+    /// `theta1^ = beta^_1` (kg).
+    pub theta1: f64,
+    /// `C^(q, qr')` at `theta1^` (kg m^2/s).
+    pub c_qr: &'a Matrix3<f64>,
+    /// The guarded moment arms `J` (m/rad).
+    pub moment_arm: Vector3<f64>,
+    /// `qr'` (rad/s), `qr''` (rad/s^2) (13).
+    pub qr_dot: Vector3<f64>,
+    pub qr_ddot: Vector3<f64>,
+    /// The acceleration direction `q''^` of step 1's pass (rad/s^2) and the pass's `PLd'` (N/s).
+    pub q_ddot_hat: Vector3<f64>,
+    pub pld_rate: Vector3<f64>,
+    /// `w = be (QLda - (A1^2/V1 + A2^2/V2) J q')` (N/s) from step 2.
+    pub pl_rate_adaptive: Vector3<f64>,
+    /// `J^T PL` (N m).
+    pub joint_torque: Vector3<f64>,
+    pub z2: Vector3<f64>,
+    pub z3: Vector3<f64>,
+}
 
 /// The coefficients of `I`, `adjM` and `Ct q' + Gt` in `theta1` at one `(q, q')`.
 #[derive(Debug, Clone, Copy)]
@@ -125,5 +151,34 @@ impl BetaModel {
                 .copy_from(&-(pv * a));
         }
         phi
+    }
+
+    /// The adaptation function of direct ARC in `beta` coordinates, as its two shares:
+    /// step 1's `E phi2^T z2` with `phi2 = [-(ML qr'' + CL qr' + GL), I3]` (17), and step 2's
+    /// `phi3^T z3` (31), with `Pv` in closed form and `Pq q' + Ptheta theta^' + Pt` the pass's
+    /// `PLd'` minus its `q''^` share.
+    #[inline(always)]
+    pub fn adaptation_function(
+        &self,
+        gains: &DiarcGains,
+        s: &DirectArcSignals,
+    ) -> (BetaVector, BetaVector) {
+        let mut phi2 = Matrix3x4::zeros();
+        let sp = s.split;
+        phi2.set_column(0, &-(sp.ml * s.qr_ddot + sp.cl * s.qr_dot + sp.gl));
+        phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
+        let pv = pld_velocity_jacobian(gains, &sp.mass_matrix(s.theta1), s.c_qr, &s.moment_arm);
+        let pld_rate_known = s.pld_rate - pv * s.q_ddot_hat;
+        let phi3 = self.phi3(
+            &s.pl_rate_adaptive,
+            &pld_rate_known,
+            &pv,
+            &s.joint_torque,
+            &s.z3,
+        );
+        (
+            embed_theta(&(phi2.transpose() * s.z2)),
+            phi3.transpose() * s.z3,
+        )
     }
 }
