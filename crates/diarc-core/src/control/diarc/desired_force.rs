@@ -5,7 +5,7 @@
 //! `J^T PLd = M^ qr'' + C^ qr' + G^ - theta2^ - dc - K2 z2 - Ks2 z2` with `M^ = Mc + ML theta1^`
 //! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`.
 
-use nalgebra::{Vector3, Vector4};
+use nalgebra::{Matrix3, Vector3, Vector4};
 
 use super::gains::DiarcGains;
 use num_dual::Dual64;
@@ -42,13 +42,46 @@ pub(crate) struct StepOne<T: Scalar> {
     pub pld: Vector3<T>,
     /// Its robust part `PLds = -Ks2 z2 / J` (N).
     pub pld_robust: Vector3<T>,
-    /// The model at `(q, q')`.
-    pub split: PayloadSplit<T>,
 }
 
 /// Smallest moment arm magnitude the inversion divides by (m/rad): far below the default
 /// arm's 0.115 m, it only keeps a wild measurement from dividing by zero.
 const MIN_MOMENT_ARM: f64 = 1e-3;
+
+/// The moment arms `J` (m/rad) at `q`, kept at least [`MIN_MOMENT_ARM`] in magnitude.
+#[inline(always)]
+pub(crate) fn guarded_moment_arms<T: Scalar>(
+    geometry: &[CylinderGeometry; 3],
+    q: &Vector3<T>,
+) -> Vector3<T> {
+    moment_arms(geometry, q).map(|v| {
+        let floor = T::c(MIN_MOMENT_ARM);
+        if v.abs() < floor {
+            if v < T::zero() { -floor } else { floor }
+        } else {
+            v
+        }
+    })
+}
+
+/// `Pv = dPLd/dq'` (N s/rad), closed form: `q'` enters (14) through `z2 = q' - qr'`,
+/// `qr'' = qd'' - k1 (q' - qd')` and `C(q, q') qr'`, so
+/// `J Pv = -M^ diag(k1) + C(q, qr') - diag(K2 + Ks2)`, using `C(q, a) b = C(q, b) a`
+/// (`C` is built from the Christoffel symbols, symmetric in their two velocity indices).
+/// `m_hat = M^` (kg m^2) and `c_qr = C^(q, qr')` (kg m^2/s) at `theta1^`, `j` the guarded moment
+/// arms ([`guarded_moment_arms`], m/rad).
+pub(crate) fn pld_velocity_jacobian(
+    gains: &DiarcGains,
+    m_hat: &Matrix3<f64>,
+    c_qr: &Matrix3<f64>,
+    j: &Vector3<f64>,
+) -> Matrix3<f64> {
+    let mut jpv = c_qr - m_hat * Matrix3::from_diagonal(&gains.k1.into());
+    for i in 0..3 {
+        jpv[(i, i)] -= gains.k2[i] + gains.ks2[i];
+    }
+    Matrix3::from_fn(|r, c| jpv[(r, c)] / j[r])
+}
 
 /// Evaluate step 1, (13)-(15) with the robust term of (18), the model at `(q, q')` included
 /// in the pass (the reference the controller's [`step_one_split_seed`] is tested against).
@@ -60,38 +93,47 @@ pub(crate) fn step_one<T: Scalar>(
     x: &StepOneInputs<T>,
 ) -> StepOne<T> {
     let split = payload_split(arm, &x.q, &x.q_dot);
-    step_one_with_split(geometry, gains, x, split, |_| Vector3::zeros())
+    step_one_with_split(geometry, gains, x, &split, Vector3::zeros())
 }
 
 /// Step 1 in one dual pass whose model `split` was evaluated with the `q'` seed zeroed (so its
 /// real parts can be used before `q''^` is known): the missing `q'` direction of `C(q, q') qr'`
-/// is `C(q, q'') qr'` since `C` is linear in `q'`; `c_rate` is that `C(q, q''^)` (kg m^2/s) at
-/// `theta1^`, `kin` the real kinematics at `q`. Exactly [`step_one`]'s result along the same
-/// seeds (property-tested).
+/// is `C(q, q''^) qr'` since `C` is linear in `q'`, computed at the real kinematics `kin` at `q`;
+/// or, when the caller has `c_qr = C^(q, qr')` (kg m^2/s, at `theta1^`) already, `c_qr q''^`
+/// (the Christoffel symmetry `C(q, a) b = C(q, b) a`). Exactly [`step_one`]'s result along the
+/// same seeds (property-tested).
 pub(crate) fn step_one_split_seed(
     arm: &ArmModel,
     geometry: &[CylinderGeometry; 3],
     gains: &DiarcGains,
     x: &StepOneInputs<Dual64>,
-    split: PayloadSplit<Dual64>,
+    split: &PayloadSplit<Dual64>,
     kin: &ArmKinematics<f64>,
+    c_qr: Option<&Matrix3<f64>>,
 ) -> StepOne<Dual64> {
     let q_ddot = x.q_dot.map(|d| d.eps);
-    let (cc, cl) = coriolis_split(arm, kin, &q_ddot);
-    let c_rate = cc + cl * x.theta[0].re;
-    step_one_with_split(geometry, gains, x, split, |qr_dot| {
-        (c_rate * qr_dot.map(|d| d.re)).map(|v| Dual64::new(0.0, v))
-    })
+    let rate = match c_qr {
+        Some(c) => c * q_ddot,
+        None => {
+            let (cc, cl) = coriolis_split(arm, kin, &q_ddot);
+            // qr' = qd' - k1 (q - qd) (13), the real part of step 1's.
+            let re = |v: &Vector3<Dual64>| v.map(|d| d.re);
+            let qr_dot =
+                re(&x.qd_dot) - Vector3::from(gains.k1).component_mul(&(re(&x.q) - re(&x.qd)));
+            (cc + cl * x.theta[0].re) * qr_dot
+        }
+    };
+    step_one_with_split(geometry, gains, x, split, rate.map(|v| Dual64::new(0.0, v)))
 }
 
-/// Step 1 from the model `split` at `(q, q')`; `extra(qr')` (N m) is added to the model torque.
+/// Step 1 from the model `split` at `(q, q')`; `extra` (N m) is added to the model torque.
 #[inline(always)]
 fn step_one_with_split<T: Scalar>(
     geometry: &[CylinderGeometry; 3],
     gains: &DiarcGains,
     x: &StepOneInputs<T>,
-    split: PayloadSplit<T>,
-    extra: impl FnOnce(&Vector3<T>) -> Vector3<T>,
+    split: &PayloadSplit<T>,
+    extra: Vector3<T>,
 ) -> StepOne<T> {
     let k1 = Vector3::from(gains.k1).map(T::c);
     let z1 = x.q - x.qd;
@@ -104,17 +146,9 @@ fn step_one_with_split<T: Scalar>(
     let tn = Vector3::new(x.theta[1], x.theta[2], x.theta[3]);
     let k2 = Vector3::from(gains.k2).map(T::c);
     let ks2 = Vector3::from(gains.ks2).map(T::c);
-    let model_torque =
-        m * qr_ddot + c * qr_dot + extra(&qr_dot) + g - tn - x.dc - k2.component_mul(&z2);
+    let model_torque = m * qr_ddot + c * qr_dot + extra + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
-    let j = moment_arms(geometry, &x.q).map(|v| {
-        let floor = T::c(MIN_MOMENT_ARM);
-        if v.abs() < floor {
-            if v < T::zero() { -floor } else { floor }
-        } else {
-            v
-        }
-    });
+    let j = guarded_moment_arms(geometry, &x.q);
     let pld_robust = robust_torque.component_div(&j);
     let pld = (model_torque + robust_torque).component_div(&j);
     StepOne {
@@ -122,6 +156,32 @@ fn step_one_with_split<T: Scalar>(
         z2,
         pld,
         pld_robust,
-        split,
+    }
+}
+
+/// The real parts of a model split evaluated in dual numbers.
+#[inline(always)]
+pub(crate) fn real_split(d: &PayloadSplit<Dual64>) -> PayloadSplit<f64> {
+    let re = |m: &Matrix3<Dual64>| m.map(|x| x.re);
+    PayloadSplit {
+        mc: re(&d.mc),
+        ml: re(&d.ml),
+        cc: re(&d.cc),
+        cl: re(&d.cl),
+        gc: d.gc.map(|x| x.re),
+        gl: d.gl.map(|x| x.re),
+    }
+}
+
+/// The real parts of kinematics evaluated in dual numbers.
+#[inline(always)]
+pub(crate) fn real_kinematics(k: &ArmKinematics<Dual64>) -> ArmKinematics<f64> {
+    ArmKinematics {
+        rotation: k.rotation.map(|r| r.map(|d| d.re)),
+        origin: k.origin.map(|v| v.map(|d| d.re)),
+        axis: k.axis.map(|v| v.map(|d| d.re)),
+        com: k.com.map(|v| v.map(|d| d.re)),
+        inertia_world: k.inertia_world.map(|r| r.map(|d| d.re)),
+        payload: k.payload.map(|d| d.re),
     }
 }

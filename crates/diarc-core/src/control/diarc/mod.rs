@@ -9,33 +9,39 @@
 //! `I^ = |M^|` this is exactly `(I PLd')c` of (27), since `adjM^ = I^ M^^-1`.
 //!
 //! The same law with other adaptations gives the baselines: `Adaptation::Fixed` is the
-//! deterministic robust controller, `Adaptation::Gradient` the direct ARC.
+//! deterministic robust controller, `Adaptation::Gradient` the direct ARC, which estimates the
+//! overparametrised `beta` (23) on its own: step 1 uses its `theta` entries, step 2 the whole
+//! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), module `phi3`), and
+//! `tau = E phi2^T z2 + phi3^T z3` from `V3 + 1/2 beta~^T Gamma^-1 beta~`.
 
 mod adaptation;
+mod beta;
 mod desired_force;
 mod flow_command;
 mod gains;
+mod phi3;
 
 pub use adaptation::GradientSettings;
 pub use gains::DiarcGains;
 
 pub(crate) use adaptation::Adaptation;
 
-use nalgebra::{Matrix3x4, Vector3, Vector4};
+use nalgebra::{Vector3, Vector4};
 use num_dual::Dual64;
 
 use self::adaptation::AdaptationReport;
-use self::desired_force::{StepOneInputs, step_one_split_seed};
+use self::desired_force::{
+    StepOneInputs, guarded_moment_arms, real_kinematics, real_split, step_one_split_seed,
+};
 use self::flow_command::{StepTwoInputs, step_two};
+use self::phi3::{BetaModel, DirectArcSignals};
 use super::interface::{
     ControlDiagnostics, ControlOutput, Controller, Measurement, non_finite_output,
     reference_is_finite,
 };
 use super::regression::RegressionInputs;
 use super::trajectory::Reference;
-use crate::arm::{
-    ArmKinematics, ArmModel, PayloadSplit, determinant, payload_split_with_kinematics,
-};
+use crate::arm::{ArmModel, adjugate, coriolis_split, determinant, payload_split_with_kinematics};
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, extensions};
 use crate::{JointVector, ParamVector};
 
@@ -52,6 +58,9 @@ pub struct DiarcController {
     /// Fast dynamic compensation torque `dc` (N m) and its last rate (N m/s).
     dc: JointVector,
     dc_rate: JointVector,
+    /// Test knob: the share of `phi3^T z3` in direct ARC's `tau` (1).
+    #[cfg(test)]
+    phi3_share: f64,
 }
 
 fn dual3(x: &Vector3<f64>, dx: &Vector3<f64>) -> Vector3<Dual64> {
@@ -79,6 +88,8 @@ impl DiarcController {
             adaptation,
             dc: JointVector::zeros(),
             dc_rate: JointVector::zeros(),
+            #[cfg(test)]
+            phi3_share: 1.0,
         }
     }
 
@@ -108,14 +119,7 @@ impl DiarcController {
             &q_dual,
             &m.q_dot.map(|v| Dual64::new(v, 0.0)),
         );
-        let split = PayloadSplit {
-            mc: split_dual.mc.map(|d| d.re),
-            ml: split_dual.ml.map(|d| d.re),
-            cc: split_dual.cc.map(|d| d.re),
-            cl: split_dual.cl.map(|d| d.re),
-            gc: split_dual.gc.map(|d| d.re),
-            gl: split_dual.gl.map(|d| d.re),
-        };
+        let (split, kin) = (real_split(&split_dual), real_kinematics(&kin_dual));
         let j = crate::hydraulics::moment_arms(&self.geometry, &m.q);
         let joint_torque = j.component_mul(&pl);
         let regression = RegressionInputs {
@@ -133,17 +137,39 @@ impl DiarcController {
         let mut report: AdaptationReport = self.adaptation.update_indirect(&regression, dt);
         let (theta, theta_rate) = self.adaptation.estimate();
         let tn = Vector3::new(theta[1], theta[2], theta[3]);
+        let k1 = Vector3::from(self.gains.k1);
+        let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
 
-        // q''^ from the estimated model (no acceleration measurement).
+        // q''^ from the estimated model (no acceleration measurement), I^ = |M^| and
+        // I^' = dI/dq q' at fixed theta^: from theta^ (DIARC, robust) with adj(M^) = I^ M^^-1
+        // (4) and Jacobi's formula I^' = tr(adj(M^) M^'); or, for direct ARC, in the
+        // overparametrised beta^ (23), `I^ q''^` of (21) (see `phi3`).
         let m_hat = split.mass_matrix(theta[0]);
-        let accel_torque =
-            joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
-                + tn
-                + self.dc;
-        let q_ddot_hat = m_hat
-            .cholesky()
-            .map(|c| c.solve(&accel_torque))
-            .unwrap_or_else(JointVector::zeros);
+        let direct = self.adaptation.beta().map(|(beta, _)| {
+            let bm = BetaModel::new(&split_dual, &m.q_dot);
+            // C^(q, qr'), for step 1's q''^ direction (Christoffel symmetry) and dPLd/dq'.
+            let (cc, cl) = coriolis_split(&self.arm, &kin, &qr_dot);
+            (bm, *beta, cc + cl * theta[0])
+        });
+        let (q_ddot_hat, det, det_rate, det_links) = if let Some((bm, beta, _)) = &direct {
+            let det = bm.det(beta);
+            let q_ddot = bm.det_times_acceleration(beta, &(joint_torque + self.dc)) / det;
+            (q_ddot, det, bm.det_rate(beta), bm.det_links())
+        } else {
+            let accel_torque =
+                joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
+                    + tn
+                    + self.dc;
+            let adj = adjugate(&m_hat);
+            let det = (0..3).map(|k| m_hat[(0, k)] * adj[(k, 0)]).sum::<f64>();
+            let m_rate = split_dual.mc.map(|d| d.eps) + split_dual.ml.map(|d| d.eps) * theta[0];
+            let q_ddot = if det > 0.0 {
+                adj * accel_torque / det
+            } else {
+                JointVector::zeros()
+            };
+            (q_ddot, det, (adj * m_rate).trace(), determinant(&split.mc))
+        };
 
         // Step 1 and its total derivative in one dual pass.
         let x = StepOneInputs {
@@ -155,21 +181,20 @@ impl DiarcController {
             qd_dot: dual3(&r.qd_dot, &r.qd_ddot),
             qd_ddot: dual3(&r.qd_ddot, &r.qd_dddot),
         };
-        let kin = ArmKinematics {
-            rotation: kin_dual.rotation.map(|r| r.map(|d| d.re)),
-            origin: kin_dual.origin.map(|v| v.map(|d| d.re)),
-            axis: kin_dual.axis.map(|v| v.map(|d| d.re)),
-            com: kin_dual.com.map(|v| v.map(|d| d.re)),
-            inertia_world: kin_dual.inertia_world.map(|r| r.map(|d| d.re)),
-            payload: kin_dual.payload.map(|d| d.re),
-        };
-        let s1 = step_one_split_seed(&self.arm, &self.geometry, &self.gains, &x, split_dual, &kin);
+        let c_qr = direct.as_ref().map(|d| &d.2);
+        let s1 = step_one_split_seed(
+            &self.arm,
+            &self.geometry,
+            &self.gains,
+            &x,
+            &split_dual,
+            &kin,
+            c_qr,
+        );
         let pld = s1.pld.map(|d| d.re);
         let z2 = s1.z2.map(|d| d.re);
-        // I^ and I^' = dI/dq q' at fixed theta^ (q carries q' as its derivative part).
-        let det_dual = determinant(&(s1.split.mc + s1.split.ml * Dual64::from(theta[0])));
-        let det_links = determinant(&split.mc);
         let z3 = pl - pld;
+        let pld_rate = s1.pld.map(|d| d.eps);
         let s2 = step_two(
             h,
             &self.gains,
@@ -181,23 +206,38 @@ impl DiarcController {
                 moment_arm: j,
                 z2,
                 z3,
-                ipld_dot_calc: s1.pld.map(|d| d.eps) * det_dual.re,
-                det: det_dual.re,
-                det_rate: det_dual.eps,
+                ipld_dot_calc: pld_rate * det,
+                det,
+                det_rate,
                 det_links,
             },
         );
 
-        // Direct parts: the gradient law's tau = phi2^T z2, phi2 = [-(ML qr'' + CL qr' + GL), I3],
-        // and the fast dynamic compensation dc' = gamma z2 (bounded).
-        let k1 = Vector3::from(self.gains.k1);
-        let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
-        let qr_ddot = r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot));
-        let mut phi2 = Matrix3x4::zeros();
-        phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
-        phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
-        self.adaptation
-            .update_direct(&(phi2.transpose() * z2), dt, &mut report);
+        // Direct parts: phi2 = [-(ML qr'' + CL qr' + GL), I3] (17); the gradient law's
+        // tau = E phi2^T z2 + phi3^T z3 (31), and the fast dynamic compensation dc' = gamma z2.
+        if let Some((bm, beta, c_qr)) = &direct {
+            let (step_one_share, phi3_share) = bm.adaptation_function(
+                &self.gains,
+                &DirectArcSignals {
+                    split: &split,
+                    theta1: beta[0],
+                    c_qr,
+                    moment_arm: guarded_moment_arms(&self.geometry, &m.q),
+                    qr_dot,
+                    qr_ddot: r.qd_ddot - k1.component_mul(&(m.q_dot - r.qd_dot)),
+                    q_ddot_hat,
+                    pld_rate,
+                    pl_rate_adaptive: s2.pl_rate_adaptive,
+                    joint_torque,
+                    z2,
+                    z3,
+                },
+            );
+            #[cfg(test)]
+            let phi3_share = phi3_share * self.phi3_share;
+            self.adaptation
+                .update_direct(&(step_one_share + phi3_share), dt, &mut report);
+        }
         if self.gains.fast_compensation_gain > 0.0 {
             let bound = self.gains.fast_compensation_max;
             let next = (self.dc + z2 * (self.gains.fast_compensation_gain * dt))
@@ -255,5 +295,9 @@ impl Controller for DiarcController {
     }
 }
 
+#[cfg(test)]
+mod lyapunov_tests;
+#[cfg(test)]
+mod phi3_tests;
 #[cfg(test)]
 mod tests;
