@@ -118,6 +118,7 @@ pub(crate) fn payload_coriolis<T: Scalar>(vk: &VelocityKinematics<T>) -> Matrix3
 }
 
 /// `M = Mc + mL ML` from kinematics (kg m^2).
+#[inline]
 fn mass_matrix_at<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,
@@ -229,9 +230,21 @@ pub fn forward_dynamics<T: Scalar>(
     tau: &Vector3<T>,
     payload_mass: T,
 ) -> Vector3<T> {
-    let kin = forward_kinematics(model, q);
-    let m = mass_matrix_at(model, &kin, payload_mass);
-    let rhs = tau - nonlinear_effects_at(model, &kin, qd, payload_mass);
+    forward_dynamics_at(model, &forward_kinematics(model, q), qd, tau, payload_mass)
+}
+
+/// [`forward_dynamics`] from precomputed kinematics `kin` (e.g. built from a
+/// [`super::JointTrig`] shared with the cylinder kinematics), rad/s^2.
+#[inline]
+pub fn forward_dynamics_at<T: Scalar>(
+    model: &ArmModel,
+    kin: &ArmKinematics<T>,
+    qd: &Vector3<T>,
+    tau: &Vector3<T>,
+    payload_mass: T,
+) -> Vector3<T> {
+    let m = mass_matrix_at(model, kin, payload_mass);
+    let rhs = tau - nonlinear_effects_at(model, kin, qd, payload_mass);
     adjugate(&m) * rhs / determinant(&m)
 }
 

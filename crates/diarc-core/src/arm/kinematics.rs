@@ -38,14 +38,47 @@ fn rotate_inertia<T: Scalar>(r: &Matrix3<T>, inertia: &Matrix3<f64>) -> Matrix3<
     out
 }
 
+/// Sines and cosines of the three joint angles (dimensionless): computed once per state and
+/// shared by the chain kinematics and the cylinder kinematics.
+#[derive(Debug, Clone, Copy)]
+pub struct JointTrig<T: Scalar> {
+    /// `sin q_i`.
+    pub sin: Vector3<T>,
+    /// `cos q_i`.
+    pub cos: Vector3<T>,
+}
+
+impl<T: Scalar> JointTrig<T> {
+    /// `sin_cos` of each joint angle `q` (rad).
+    #[inline(always)]
+    pub fn new(q: &Vector3<T>) -> Self {
+        let (mut sin, mut cos) = (Vector3::zeros(), Vector3::zeros());
+        for i in 0..3 {
+            (sin[i], cos[i]) = q[i].sin_cos();
+        }
+        Self { sin, cos }
+    }
+}
+
 /// Forward kinematics at joint angles `q` (rad).
+#[inline]
 pub fn forward_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKinematics<T> {
-    chain_kinematics::<T, true>(model, q)
+    chain_kinematics::<T, true>(model, &JointTrig::new(q))
+}
+
+/// Forward kinematics from the joint angles' sines and cosines.
+#[inline(always)]
+pub fn forward_kinematics_from_trig<T: Scalar>(
+    model: &ArmModel,
+    trig: &JointTrig<T>,
+) -> ArmKinematics<T> {
+    chain_kinematics::<T, true>(model, trig)
 }
 
 /// Forward kinematics without the world inertias (left zero): enough for gravity and Jacobians.
+#[inline]
 pub(crate) fn position_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -> ArmKinematics<T> {
-    chain_kinematics::<T, false>(model, q)
+    chain_kinematics::<T, false>(model, &JointTrig::new(q))
 }
 
 /// Kinematics from the model's cached frame constants, or (if a joint's public data was
@@ -53,12 +86,12 @@ pub(crate) fn position_kinematics<T: Scalar>(model: &ArmModel, q: &Vector3<T>) -
 #[inline(always)]
 fn chain_kinematics<T: Scalar, const INERTIA: bool>(
     model: &ArmModel,
-    q: &Vector3<T>,
+    trig: &JointTrig<T>,
 ) -> ArmKinematics<T> {
     if model.frames_current() {
-        chain_walk::<T, INERTIA>(model, &model.frames, q)
+        chain_walk::<T, INERTIA>(model, &model.frames, trig)
     } else {
-        stale_chain_kinematics::<T, INERTIA>(model, q)
+        stale_chain_kinematics::<T, INERTIA>(model, trig)
     }
 }
 
@@ -66,9 +99,9 @@ fn chain_kinematics<T: Scalar, const INERTIA: bool>(
 #[inline(never)]
 fn stale_chain_kinematics<T: Scalar, const INERTIA: bool>(
     model: &ArmModel,
-    q: &Vector3<T>,
+    trig: &JointTrig<T>,
 ) -> ArmKinematics<T> {
-    chain_walk::<T, INERTIA>(model, &JointFrame::for_joints(&model.joints), q)
+    chain_walk::<T, INERTIA>(model, &JointFrame::for_joints(&model.joints), trig)
 }
 
 /// The chain walk. Each joint's rotation relative to its parent is
@@ -78,7 +111,7 @@ fn stale_chain_kinematics<T: Scalar, const INERTIA: bool>(
 fn chain_walk<T: Scalar, const INERTIA: bool>(
     model: &ArmModel,
     frames: &[JointFrame; 3],
-    q: &Vector3<T>,
+    trig: &JointTrig<T>,
 ) -> ArmKinematics<T> {
     let mut kin = ArmKinematics {
         rotation: [Matrix3::zeros(); 3],
@@ -90,7 +123,7 @@ fn chain_walk<T: Scalar, const INERTIA: bool>(
     };
     for i in 0..3 {
         let (joint, frame) = (&model.joints[i], &frames[i]);
-        let (s, c) = q[i].sin_cos();
+        let (s, c) = (trig.sin[i], trig.cos[i]);
         let v = T::one() - c;
         let local: Matrix3<T> = Matrix3::from_fn(|r, k| {
             T::c(frame.rotation[(r, k)])
@@ -121,7 +154,7 @@ fn chain_walk<T: Scalar, const INERTIA: bool>(
 
 /// Linear-velocity Jacobian (3 x 3, m/rad) of a point `p` rigidly carried by joint `carrier`:
 /// column `j` is `z_j x (p - o_j)` for `j <= carrier`, zero beyond.
-#[inline]
+#[inline(always)]
 pub fn point_jacobian<T: Scalar>(
     kin: &ArmKinematics<T>,
     p: &Vector3<T>,
@@ -197,7 +230,10 @@ pub(crate) fn point_jacobians<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,
 ) -> ([Matrix3<T>; 3], Matrix3<T>) {
-    let jv = [0, 1, 2].map(|i| point_jacobian(kin, &kin.com[i], i));
+    let mut jv = [Matrix3::zeros(); 3];
+    for (i, jac) in jv.iter_mut().enumerate() {
+        *jac = point_jacobian(kin, &kin.com[i], i);
+    }
     (jv, payload_jacobian(model, kin))
 }
 
@@ -208,7 +244,10 @@ pub(crate) fn velocity_kinematics<T: Scalar>(
     qd: &Vector3<T>,
 ) -> VelocityKinematics<T> {
     let omega = angular_velocities(kin, qd);
-    let axis_rate = [0, 1, 2].map(|j| omega[j].cross(&kin.axis[j]));
+    let mut axis_rate = [Vector3::zeros(); 3];
+    for j in 0..3 {
+        axis_rate[j] = omega[j].cross(&kin.axis[j]);
+    }
     let mut origin_rate = [Vector3::zeros(); 3];
     for j in 1..3 {
         origin_rate[j] =
@@ -225,13 +264,16 @@ pub(crate) fn velocity_kinematics<T: Scalar>(
         }
         (jac, jac_dot)
     };
-    let bodies = [0, 1, 2].map(|i| point(&kin.com[i], i));
+    let (mut jv, mut jv_dot) = ([Matrix3::zeros(); 3], [Matrix3::zeros(); 3]);
+    for i in 0..3 {
+        (jv[i], jv_dot[i]) = point(&kin.com[i], i);
+    }
     let (jp, jp_dot) = point(&kin.payload, model.payload.joint);
     VelocityKinematics {
         omega,
         axis_rate,
-        jv: bodies.map(|b| b.0),
-        jv_dot: bodies.map(|b| b.1),
+        jv,
+        jv_dot,
         jp,
         jp_dot,
     }

@@ -19,10 +19,13 @@ pub use determinant::{
     determinant_coefficients,
 };
 pub use dynamics::{
-    coriolis_matrix, forward_dynamics, gravity_torque, inverse_dynamics, mass_matrix,
-    nonlinear_effects,
+    coriolis_matrix, forward_dynamics, forward_dynamics_at, gravity_torque, inverse_dynamics,
+    mass_matrix, nonlinear_effects,
 };
-pub use kinematics::{ArmKinematics, forward_kinematics, payload_jacobian, point_velocity};
+pub use kinematics::{
+    ArmKinematics, JointTrig, forward_kinematics, forward_kinematics_from_trig, payload_jacobian,
+    point_velocity,
+};
 pub use model::{ArmJoint, ArmModel, DEFAULT_ARM_URDF, LinkInertia, PayloadFrame};
 pub use payload::{PayloadSplit, payload_split};
 pub(crate) use payload::{coriolis_split, payload_split_with_kinematics};

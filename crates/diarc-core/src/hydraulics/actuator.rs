@@ -3,6 +3,7 @@
 //! for the plant derivative. The joint torque is `J F` (N m), `J = dxL/dq` diagonal.
 
 use super::chamber::{ChamberInputs, leakage_flow, pressure_rates};
+use super::cylinder::CylinderKinematics;
 use super::options::PlantOptions;
 use super::orifice::valve_flows;
 use super::params::{HydraulicNumerics, HydraulicParams};
@@ -111,10 +112,23 @@ pub fn evaluate_actuators(
     options: &PlantOptions,
     inputs: &ActuatorInputs,
 ) -> ActuatorOutputs {
+    let cylinders: [CylinderKinematics<f64>; 3] =
+        std::array::from_fn(|i| params.cylinders[i].geometry.kinematics(inputs.q[i]));
+    evaluate_actuators_at(params, options, inputs, &cylinders)
+}
+
+/// [`evaluate_actuators`] with the cylinder kinematics at `inputs.q` already computed (the
+/// plant derives them from the `sin_cos(q)` it shares with the arm kinematics).
+#[inline]
+pub fn evaluate_actuators_at(
+    params: &HydraulicParams,
+    options: &PlantOptions,
+    inputs: &ActuatorInputs,
+    cylinders: &[CylinderKinematics<f64>; 3],
+) -> ActuatorOutputs {
     let mut out = ActuatorOutputs::default();
-    for i in 0..3 {
+    for (i, kin) in cylinders.iter().enumerate() {
         let cyl = &params.cylinders[i];
-        let kin = cyl.geometry.kinematics(inputs.q[i]);
         let (x, j) = (kin.extension, kin.moment_arm);
         let xd = j * inputs.q_dot[i];
         let (p1, p2) = (inputs.p_cap[i], inputs.p_rod[i]);

@@ -79,9 +79,33 @@ impl CylinderGeometry {
     /// Extension, moment arm and its derivative at once (one square root).
     #[inline]
     pub fn kinematics<T: Scalar>(&self, q: T) -> CylinderKinematics<T> {
+        let (sin, cos) = self.angle(q).sin_cos();
+        self.kinematics_at_angle(sin, cos)
+    }
+
+    /// [`Self::kinematics`] from the joint angle's sine and cosine (dimensionless) and the
+    /// offset's `(sin c, cos c)`, by angle addition: `sin psi = s sin q cos c + cos q sin c`,
+    /// `cos psi = cos q cos c - s sin q sin c`. Lets the plant share one `sin_cos(q)` between
+    /// the chain kinematics and the cylinders (agrees with [`Self::kinematics`] to rounding).
+    #[inline]
+    pub fn kinematics_from_joint_trig<T: Scalar>(
+        &self,
+        sin_q: T,
+        cos_q: T,
+        offset_trig: (f64, f64),
+    ) -> CylinderKinematics<T> {
+        let (sin_c, cos_c) = offset_trig;
+        let signed_sin = sin_q * T::c(f64::from(self.sign));
+        let sin = signed_sin * T::c(cos_c) + cos_q * T::c(sin_c);
+        let cos = cos_q * T::c(cos_c) - signed_sin * T::c(sin_c);
+        self.kinematics_at_angle(sin, cos)
+    }
+
+    /// The law of cosines at the triangle angle given by its sine and cosine.
+    #[inline(always)]
+    fn kinematics_at_angle<T: Scalar>(&self, sin: T, cos: T) -> CylinderKinematics<T> {
         let ab = self.a * self.b;
         let (a, b) = (self.a, self.b);
-        let (sin, cos) = self.angle(q).sin_cos();
         let length = (T::c(a * a + b * b) - T::c(2.0 * ab) * cos).sqrt();
         let inv_length = length.recip();
         let moment_arm = T::c(f64::from(self.sign) * ab) * sin * inv_length;
@@ -118,6 +142,38 @@ impl CylinderGeometry {
             ));
         }
         Ok(())
+    }
+}
+
+/// `(sin c, cos c)` of the three cylinders' triangle offsets `c` (rad), computed once and
+/// reused by [`CylinderGeometry::kinematics_from_joint_trig`]; each entry remembers the offset
+/// it was computed from, so an edited geometry is never served stale values.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OffsetTrig {
+    entries: [(f64, f64, f64); 3],
+}
+
+impl OffsetTrig {
+    /// Precompute for `geometry`.
+    pub fn new(geometry: &[CylinderGeometry; 3]) -> Self {
+        Self {
+            entries: geometry.map(|g| {
+                let (s, c) = g.offset.sin_cos();
+                (g.offset, s, c)
+            }),
+        }
+    }
+
+    /// `(sin c, cos c)` of cylinder `i` with geometry `g`: the cached pair if `g.offset` is the
+    /// one it was computed from, else computed afresh.
+    #[inline(always)]
+    pub fn get(&self, i: usize, g: &CylinderGeometry) -> (f64, f64) {
+        let (offset, s, c) = self.entries[i];
+        if offset == g.offset {
+            (s, c)
+        } else {
+            g.offset.sin_cos()
+        }
     }
 }
 
@@ -217,6 +273,29 @@ mod tests {
                 (k.extension, k.moment_arm, k.moment_arm_derivative)
             );
         }
+    }
+
+    proptest! {
+        #[test]
+        fn joint_trig_kinematics_match_the_direct_ones(joint in 0usize..3, q in -3.2f64..3.2) {
+            let geo = geometry();
+            let cache = OffsetTrig::new(&geo);
+            let (s, c) = q.sin_cos();
+            let a = geo[joint].kinematics(q);
+            let b = geo[joint].kinematics_from_joint_trig(s, c, cache.get(joint, &geo[joint]));
+            prop_assert!((a.extension - b.extension).abs() < 1e-14);
+            prop_assert!((a.moment_arm - b.moment_arm).abs() < 1e-14);
+            prop_assert!((a.moment_arm_derivative - b.moment_arm_derivative).abs() < 1e-13);
+        }
+    }
+
+    #[test]
+    fn offset_cache_is_never_stale() {
+        let mut geo = geometry();
+        let cache = OffsetTrig::new(&geo);
+        geo[1].offset += 0.25;
+        assert_eq!(cache.get(1, &geo[1]), geo[1].offset.sin_cos());
+        assert_eq!(cache.get(0, &geo[0]), geo[0].offset.sin_cos());
     }
 
     #[test]

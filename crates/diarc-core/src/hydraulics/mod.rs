@@ -25,15 +25,16 @@ pub mod orifice;
 pub mod params;
 
 pub use actuator::{
-    ActuatorInputs, ActuatorOutputs, end_stop_force, evaluate_actuators, friction_force,
-    saturate_command, spool_rate, valve_opening,
+    ActuatorInputs, ActuatorOutputs, end_stop_force, evaluate_actuators, evaluate_actuators_at,
+    friction_force, saturate_command, spool_rate, valve_opening,
 };
 pub use chamber::{
     ChamberInputs, bound_pressure_rate, chamber_volumes, clamp_pressure, hydraulic_stiffness,
     leakage_flow, pressure_rates,
 };
 pub use cylinder::{
-    CylinderGeometry, CylinderKinematics, extensions, moment_arm_derivatives, moment_arms,
+    CylinderGeometry, CylinderKinematics, OffsetTrig, extensions, moment_arm_derivatives,
+    moment_arms,
 };
 pub use options::PlantOptions;
 pub use orifice::{flow_gains, load_flow_gain, regularised_root, valve_flows};

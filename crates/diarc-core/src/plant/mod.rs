@@ -11,10 +11,11 @@ mod state;
 pub use state::{PLANT_STATE_DIM, PlantState, PlantVector};
 
 use crate::JointVector;
-use crate::arm::{ArmModel, forward_dynamics};
+use crate::arm::{ArmModel, JointTrig, forward_dynamics_at, forward_kinematics_from_trig};
 use crate::error::{ModelError, check_range};
 use crate::hydraulics::{
-    ActuatorInputs, ActuatorOutputs, HydraulicParams, PlantOptions, evaluate_actuators,
+    ActuatorInputs, ActuatorOutputs, CylinderKinematics, HydraulicParams, OffsetTrig, PlantOptions,
+    evaluate_actuators_at,
 };
 
 /// The true plant of a simulation: arm, hydraulics, optional effects and the true payload.
@@ -28,6 +29,9 @@ pub struct Plant {
     pub options: PlantOptions,
     /// True payload mass `mL` (kg).
     pub payload_mass: f64,
+    /// `sin_cos` of the cylinder offsets, so one `sin_cos(q)` per joint serves both the chain
+    /// and the cylinder kinematics (self-checking: stale entries are recomputed).
+    offset_trig: OffsetTrig,
 }
 
 impl Plant {
@@ -42,11 +46,13 @@ impl Plant {
         hydraulics.validate()?;
         options.validate(hydraulics.input_saturation)?;
         check_range("plant.payload_mass", payload_mass, 0.0, 1000.0)?;
+        let offset_trig = OffsetTrig::new(&hydraulics.geometry());
         Ok(Self {
             arm,
             hydraulics,
             options,
             payload_mass,
+            offset_trig,
         })
     }
 
@@ -68,6 +74,27 @@ impl Plant {
 
     /// Evaluate the actuators at state `x` with valve command `u` (V).
     pub fn actuators(&self, x: &PlantState, command: &JointVector) -> ActuatorOutputs {
+        self.actuators_at(x, command, &JointTrig::new(&x.q))
+    }
+
+    /// The cylinder kinematics (extension, moment arm) at the joint angles with sines and
+    /// cosines `trig`.
+    #[inline]
+    fn cylinder_kinematics(&self, trig: &JointTrig<f64>) -> [CylinderKinematics<f64>; 3] {
+        std::array::from_fn(|i| {
+            let g = &self.hydraulics.cylinders[i].geometry;
+            g.kinematics_from_joint_trig(trig.sin[i], trig.cos[i], self.offset_trig.get(i, g))
+        })
+    }
+
+    /// [`Self::actuators`] with the joint angles' sines and cosines `trig` already computed.
+    #[inline]
+    fn actuators_at(
+        &self,
+        x: &PlantState,
+        command: &JointVector,
+        trig: &JointTrig<f64>,
+    ) -> ActuatorOutputs {
         let spool = if self.has_valve_lag() {
             x.spool
         } else {
@@ -80,7 +107,12 @@ impl Plant {
             p_rod: x.p_rod,
             spool,
         };
-        evaluate_actuators(&self.hydraulics, &self.options, &inputs)
+        evaluate_actuators_at(
+            &self.hydraulics,
+            &self.options,
+            &inputs,
+            &self.cylinder_kinematics(trig),
+        )
     }
 
     /// The state derivative `x' = f(t, x, u, T)` for valve command `u` (V, saturated inside)
@@ -94,9 +126,11 @@ impl Plant {
         disturbance: &JointVector,
     ) -> PlantVector {
         let s = PlantState::from_vector(x);
-        let act = self.actuators(&s, command);
+        let trig = JointTrig::new(&s.q);
+        let act = self.actuators_at(&s, command, &trig);
         let tau = act.joint_torque + disturbance;
-        let q_ddot = forward_dynamics(&self.arm, &s.q, &s.q_dot, &tau, self.payload_mass);
+        let kin = forward_kinematics_from_trig(&self.arm, &trig);
+        let q_ddot = forward_dynamics_at(&self.arm, &kin, &s.q_dot, &tau, self.payload_mass);
         let spool_rate = if self.has_valve_lag() {
             JointVector::from_fn(|i, _| {
                 crate::hydraulics::spool_rate(
