@@ -85,6 +85,8 @@ fn a_file_cut_after_a_flush_is_readable_up_to_it() {
         })
         .unwrap();
     }
+    log.sync().unwrap();
+    assert_eq!(log.messages(), 1200 * 3 + 120 * 2);
     let partial = std::fs::read(&path).unwrap();
     let info = LogInfo::from_bytes(&partial, true).unwrap();
     assert_eq!(info.count("/arm/state"), 1001);
@@ -104,4 +106,25 @@ fn an_unwritable_path_is_an_io_error_naming_it() {
         panic!("expected an I/O error");
     };
     assert!(path.ends_with("plain/run.mcap"), "{path}");
+}
+
+#[test]
+fn a_dropped_logger_still_finishes_its_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("run.mcap");
+    let s = short("0.05", "1");
+    {
+        let mut log = McapLogger::create(&path, &s).unwrap();
+        let r = Simulation::new(s.clone())
+            .unwrap()
+            .run_scenario(&mut ())
+            .unwrap();
+        for sample in r.record.samples() {
+            log.on_sample(sample).unwrap();
+        }
+        // Dropped here without close(): the drop waits for the writer to finish the file.
+    }
+    let info = LogInfo::read(&path).unwrap();
+    assert!(!info.truncated);
+    assert_eq!(info.count("/arm/state"), 51);
 }

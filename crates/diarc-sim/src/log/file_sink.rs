@@ -1,0 +1,267 @@
+//! The synchronous MCAP writer of a run: what the log's writer thread runs. Messages are JSON,
+//! serialised into one reused buffer; chunks are zstd-compressed (level 1).
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use diarc_core::arm::{ArmModel, DEFAULT_ARM_URDF, forward_kinematics};
+use mcap::records::{MessageHeader, Metadata};
+use mcap::{Attachment, WriteOptions, Writer};
+use serde::Serialize;
+
+use super::messages::{
+    ArmState, ControllerInternals, Estimator, FrameTransforms, JointStates, Time, nanos,
+};
+use super::schemas;
+use super::{
+    CHANNELS, EVERY_NTH_LOGGED_SAMPLE, FLUSH_EVERY_MESSAGES, FLUSH_EVERY_SIM_SECONDS, LIBRARY,
+    view_every,
+};
+use crate::error::SimError;
+use crate::metrics::Metrics;
+use crate::outcome::Outcome;
+use crate::record::Sample;
+use crate::scenario::Scenario;
+
+/// The MCAP file of one run, written synchronously by the log's writer thread (see
+/// [`super::McapLogger`]): header, schemas, channels, metadata and attachment at
+/// [`LogFile::create`], one message per channel per sample, chunks flushed as the run goes.
+pub(super) struct LogFile {
+    sink: Sink,
+    arm: ArmModel,
+    logged: u64,
+    view_every: u64,
+    final_time: f64,
+    last_flush_t: f64,
+}
+
+/// The writer, its channels and the reused serialisation buffer.
+struct Sink {
+    writer: Option<Writer<BufWriter<File>>>,
+    path: PathBuf,
+    channels: [u16; 5],
+    sequences: [u32; 5],
+    buffer: Vec<u8>,
+    messages: u64,
+    since_flush: u64,
+}
+
+pub(super) fn io_error(path: &Path, e: impl std::fmt::Display) -> SimError {
+    SimError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+impl LogFile {
+    /// Create `path` and write the header, schemas, channels, the `scenario` and `software`
+    /// metadata and the URDF attachment. Fails if the file cannot be created or the arm loaded.
+    pub(super) fn create(path: &Path, scenario: &Scenario) -> Result<Self, SimError> {
+        let urdf = if scenario.arm.urdf == "default" {
+            DEFAULT_ARM_URDF.to_string()
+        } else {
+            std::fs::read_to_string(&scenario.arm.urdf)
+                .map_err(|e| io_error(Path::new(&scenario.arm.urdf), e))?
+        };
+        let arm = scenario.load_arm()?;
+        let file = File::create(path).map_err(|e| io_error(path, e))?;
+        let mut writer = WriteOptions::new()
+            .library(LIBRARY)
+            .compression_level(1)
+            .create(BufWriter::new(file))
+            .map_err(|e| io_error(path, e))?;
+        let schemas = [
+            schemas::arm_state(),
+            schemas::controller_internals(),
+            schemas::estimator(),
+            schemas::joint_states(),
+            schemas::frame_transforms(),
+        ];
+        let mut channels = [0u16; 5];
+        let view_every = view_every(scenario);
+        for (i, ((topic, name), schema)) in CHANNELS.iter().zip(&schemas).enumerate() {
+            let every = if i < 3 { 1 } else { view_every };
+            let rate = 1.0
+                / (scenario.control_period() * f64::from(scenario.logging.decimation))
+                / every as f64;
+            let channel_metadata = BTreeMap::from([
+                (EVERY_NTH_LOGGED_SAMPLE.to_string(), every.to_string()),
+                ("rate_hz".to_string(), format!("{rate}")),
+            ]);
+            let data = serde_json::to_vec(schema).expect("schemas serialise");
+            let id = writer
+                .add_schema(name, "jsonschema", &data)
+                .map_err(|e| io_error(path, e))?;
+            channels[i] = writer
+                .add_channel(id, topic, "json", &channel_metadata)
+                .map_err(|e| io_error(path, e))?;
+        }
+        let metadata = |name: &str, pairs: &[(&str, String)]| Metadata {
+            name: name.to_string(),
+            metadata: pairs
+                .iter()
+                .map(|(k, v)| (k.to_string(), v.clone()))
+                .collect(),
+        };
+        let records = [
+            metadata(
+                "scenario",
+                &[
+                    ("name", scenario.name.clone()),
+                    ("toml", scenario.to_toml_string()),
+                ],
+            ),
+            metadata(
+                "software",
+                &[
+                    ("name", "diarc".to_string()),
+                    ("version", env!("CARGO_PKG_VERSION").to_string()),
+                    ("library", LIBRARY.to_string()),
+                ],
+            ),
+        ];
+        for m in &records {
+            writer.write_metadata(m).map_err(|e| io_error(path, e))?;
+        }
+        writer
+            .attach(&Attachment {
+                log_time: 0,
+                create_time: 0,
+                name: urdf_name(&scenario.arm.urdf),
+                media_type: "application/xml".to_string(),
+                data: urdf.as_bytes().into(),
+            })
+            .map_err(|e| io_error(path, e))?;
+        writer.flush().map_err(|e| io_error(path, e))?;
+        Ok(Self {
+            sink: Sink {
+                writer: Some(writer),
+                path: path.to_path_buf(),
+                channels,
+                sequences: [0; 5],
+                buffer: Vec::with_capacity(4096),
+                messages: 0,
+                since_flush: 0,
+            },
+            arm,
+            logged: 0,
+            view_every,
+            final_time: scenario.control_steps() as f64 * scenario.control_period(),
+            last_flush_t: 0.0,
+        })
+    }
+
+    /// Messages written so far (all channels).
+    pub(super) fn messages(&self) -> u64 {
+        self.sink.messages
+    }
+
+    /// Write the messages of one logged sample; flush the chunk when due.
+    pub(super) fn write_sample(&mut self, s: &Sample) -> Result<(), SimError> {
+        let ns = nanos(s.t);
+        let ts = Time::from_nanos(ns);
+        let sink = &mut self.sink;
+        sink.write(0, ns, &ArmState::new(s, ts))?;
+        sink.write(1, ns, &ControllerInternals::new(s, ts))?;
+        sink.write(2, ns, &Estimator::new(s, ts))?;
+        let last = s.t >= self.final_time - 1e-9;
+        if self.logged.is_multiple_of(self.view_every) || last {
+            sink.write(3, ns, &JointStates::new(s, ts, self.arm.joint_names()))?;
+            let k = forward_kinematics(&self.arm, &s.q);
+            sink.write(4, ns, &FrameTransforms::new(&self.arm, &k, ts))?;
+        }
+        self.logged += 1;
+        if sink.since_flush >= FLUSH_EVERY_MESSAGES
+            || s.t - self.last_flush_t >= FLUSH_EVERY_SIM_SECONDS
+        {
+            sink.flush()?;
+            self.last_flush_t = s.t;
+        }
+        Ok(())
+    }
+
+    /// Write the `outcome` metadata (status, message, metrics as JSON) and finish the file
+    /// (summary, indexes, footer). Idempotent.
+    pub(super) fn finish(&mut self, outcome: Option<(&Outcome, &Metrics)>) -> Result<(), SimError> {
+        let path = self.sink.path.clone();
+        let Some(mut writer) = self.sink.writer.take() else {
+            return Ok(());
+        };
+        if let Some((outcome, metrics)) = outcome {
+            let status = serde_json::to_value(outcome).expect("outcomes serialise");
+            let record = Metadata {
+                name: "outcome".to_string(),
+                metadata: BTreeMap::from([
+                    (
+                        "status".to_string(),
+                        status["status"].as_str().unwrap_or("").to_string(),
+                    ),
+                    ("message".to_string(), outcome.to_string()),
+                    ("outcome".to_string(), status.to_string()),
+                    (
+                        "metrics".to_string(),
+                        serde_json::to_string(metrics).expect("metrics serialise"),
+                    ),
+                ]),
+            };
+            writer
+                .write_metadata(&record)
+                .map_err(|e| io_error(&path, e))?;
+        }
+        writer.finish().map_err(|e| io_error(&path, e))?;
+        Ok(())
+    }
+}
+
+impl Sink {
+    /// Serialise `msg` into the reused buffer and write it to `channel` at `log_time` (ns), with
+    /// the channel's next sequence number.
+    fn write<T: Serialize>(
+        &mut self,
+        channel: usize,
+        log_time: u64,
+        msg: &T,
+    ) -> Result<(), SimError> {
+        self.buffer.clear();
+        serde_json::to_writer(&mut self.buffer, msg).map_err(|e| io_error(&self.path, e))?;
+        let header = MessageHeader {
+            channel_id: self.channels[channel],
+            sequence: self.sequences[channel],
+            log_time,
+            publish_time: log_time,
+        };
+        let writer = self
+            .writer
+            .as_mut()
+            .ok_or_else(|| SimError::Observer("log already finished".into()))?;
+        writer
+            .write_to_known_channel(&header, &self.buffer)
+            .map_err(|e| io_error(&self.path, e))?;
+        self.sequences[channel] = self.sequences[channel].wrapping_add(1);
+        self.messages += 1;
+        self.since_flush += 1;
+        Ok(())
+    }
+
+    /// Close the current chunk and flush the file.
+    fn flush(&mut self) -> Result<(), SimError> {
+        if let Some(w) = self.writer.as_mut() {
+            w.flush().map_err(|e| io_error(&self.path, e))?;
+        }
+        self.since_flush = 0;
+        Ok(())
+    }
+}
+
+/// The attachment name of the arm's URDF: its file name, or `default_arm.urdf`.
+fn urdf_name(urdf: &str) -> String {
+    if urdf == "default" {
+        return "default_arm.urdf".to_string();
+    }
+    Path::new(urdf)
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "arm.urdf".to_string())
+}
