@@ -226,6 +226,7 @@ pub(crate) struct VelocityKinematics<T: Scalar> {
 }
 
 /// The point Jacobians alone (no rates): COMs and payload, m/rad.
+#[inline(always)]
 pub(crate) fn point_jacobians<T: Scalar>(
     model: &ArmModel,
     kin: &ArmKinematics<T>,

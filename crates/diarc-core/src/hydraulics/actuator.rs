@@ -119,7 +119,7 @@ pub fn evaluate_actuators(
 
 /// [`evaluate_actuators`] with the cylinder kinematics at `inputs.q` already computed (the
 /// plant derives them from the `sin_cos(q)` it shares with the arm kinematics).
-#[inline]
+#[inline(always)]
 pub fn evaluate_actuators_at(
     params: &HydraulicParams,
     options: &PlantOptions,
