@@ -1,6 +1,8 @@
 use super::read::LogInfo;
 use super::*;
+use crate::SimError;
 use crate::Simulation;
+use crate::record::RunObserver;
 
 fn short(duration: &str, decimation: &str) -> Scenario {
     let mut s = Scenario::default();
