@@ -17,12 +17,6 @@ use super::kinematics::{
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
-/// `Jw_i` (columns `z_j`, `j <= i`) or `Jw_i'` (columns `w_j x z_j`): zero beyond column `i`.
-#[inline]
-fn columns_upto<T: Scalar>(cols: &[Vector3<T>; 3], i: usize) -> Matrix3<T> {
-    Matrix3::from_fn(|r, c| if c <= i { cols[c][r] } else { T::zero() })
-}
-
 /// `Mc`: the mass matrix of the links alone (kg m^2), from the COM Jacobians `jv`:
 /// `sum_i m_i Jv_i^T Jv_i` (columns beyond `i` vanish) plus the rotational part
 /// `z_j^T S_k z_k` (`j <= k`), `S_k = sum_{i >= k} Iw_i` the composite central inertia.
@@ -41,9 +35,9 @@ pub(crate) fn link_mass_matrix<T: Scalar>(
         }
     }
     for (i, jac) in jv.iter().enumerate() {
-        let mass = T::c(model.joints[i].link.mass);
+        let mass = model.joints[i].link.mass;
         for k in 0..=i {
-            let ck = jac.column(k) * mass;
+            let ck = jac.column(k).map(|v| v.times(mass));
             for j in 0..=k {
                 m[(j, k)] += jac.column(j).dot(&ck);
             }
@@ -77,12 +71,13 @@ pub(crate) fn payload_mass_matrix<T: Scalar>(jp: &Matrix3<T>) -> Matrix3<T> {
 pub(crate) fn link_gravity<T: Scalar>(model: &ArmModel, kin: &ArmKinematics<T>) -> Vector3<T> {
     let minus_g: Vector3<T> = -model.gravity.map(T::c);
     let mut out = Vector3::zeros();
-    let (mut first_moment, mut mass) = (Vector3::zeros(), T::zero());
+    let (mut first_moment, mut mass) = (Vector3::<T>::zeros(), 0.0);
     for j in (0..3).rev() {
-        let m = T::c(model.joints[j].link.mass);
-        first_moment += kin.com[j] * m;
+        let m = model.joints[j].link.mass;
+        first_moment += kin.com[j].map(|v| v.times(m));
         mass += m;
-        out[j] = kin.axis[j].dot(&(first_moment - kin.origin[j] * mass).cross(&minus_g));
+        out[j] =
+            kin.axis[j].dot(&(first_moment - kin.origin[j].map(|v| v.times(mass))).cross(&minus_g));
     }
     out
 }
@@ -98,16 +93,21 @@ pub(crate) fn link_coriolis<T: Scalar>(
     kin: &ArmKinematics<T>,
     vk: &VelocityKinematics<T>,
 ) -> Matrix3<T> {
-    let half = T::c(0.5);
     let mut c = Matrix3::zeros();
     for i in 0..3 {
-        let jw = columns_upto(&kin.axis, i);
-        let jw_dot = columns_upto(&vk.axis_rate, i);
         let iw = kin.inertia_world[i];
-        let w = vk.omega[i].cross_matrix();
-        let b = (w * iw - iw * w - (iw * vk.omega[i]).cross_matrix()) * half;
-        c += vk.jv[i].tr_mul(&vk.jv_dot[i]) * T::c(model.joints[i].link.mass)
-            + jw.tr_mul(&(iw * jw_dot + b * jw));
+        // `Iw` is symmetric and `[w]x` skew, so `[w]x Iw - Iw [w]x = P + P^T` with `P = [w]x Iw`.
+        let p = vk.omega[i].cross_matrix() * iw;
+        let b = (p + p.transpose() - (iw * vk.omega[i]).cross_matrix()).map(|v| v.times(0.5));
+        let mass = model.joints[i].link.mass;
+        // Only columns `j, k <= i` of `Jv_i`, `Jw_i` and their rates are nonzero.
+        for k in 0..=i {
+            let rot = iw * vk.axis_rate[k] + b * kin.axis[k];
+            let trans = vk.jv_dot[i].column(k).map(|v| v.times(mass));
+            for j in 0..=i {
+                c[(j, k)] += kin.axis[j].dot(&rot) + vk.jv[i].column(j).dot(&trans);
+            }
+        }
     }
     c
 }
@@ -206,7 +206,7 @@ pub(crate) fn nonlinear_effects_at<T: Scalar>(
             n += (kin.origin[i + 1] - kin.origin[i]).cross(&f);
         }
         let iw = kin.inertia_world[i];
-        let fi = acc_com[i] * T::c(model.joints[i].link.mass);
+        let fi = acc_com[i].map(|v| v.times(model.joints[i].link.mass));
         n += (kin.com[i] - kin.origin[i]).cross(&fi)
             + iw * alpha[i]
             + omega[i].cross(&(iw * omega[i]));

@@ -4,7 +4,7 @@
 use nalgebra::{Matrix3, Vector3};
 
 use super::model::{ArmModel, JointFrame};
-use crate::scalar::Scalar;
+use crate::scalar::{Scalar, mat_const_mat, mat_const_vec};
 
 /// Positions and orientations of every body at one configuration `q` (rad), base frame.
 #[derive(Debug, Clone, Copy)]
@@ -26,7 +26,7 @@ pub struct ArmKinematics<T: Scalar> {
 /// `R I R^T` (kg m^2) for a symmetric `I`: the upper triangle of `(R I) R^T`, mirrored.
 #[inline(always)]
 fn rotate_inertia<T: Scalar>(r: &Matrix3<T>, inertia: &Matrix3<f64>) -> Matrix3<T> {
-    let ri = r * inertia.map(T::c);
+    let ri = mat_const_mat(r, inertia);
     let mut out = Matrix3::zeros();
     for k in 0..3 {
         for j in 0..=k {
@@ -127,28 +127,28 @@ fn chain_walk<T: Scalar, const INERTIA: bool>(
         let v = T::one() - c;
         let local: Matrix3<T> = Matrix3::from_fn(|r, k| {
             T::c(frame.rotation[(r, k)])
-                + T::c(frame.sin_part[(r, k)]) * s
-                + T::c(frame.versine_part[(r, k)]) * v
+                + s.times(frame.sin_part[(r, k)])
+                + v.times(frame.versine_part[(r, k)])
         });
-        let t: Vector3<T> = joint.origin_translation.map(T::c);
-        let a: Vector3<T> = frame.parent_axis.map(T::c);
+        let (t, a) = (&joint.origin_translation, &frame.parent_axis);
         if i == 0 {
-            kin.origin[0] = t;
-            kin.axis[0] = a;
+            kin.origin[0] = t.map(T::c);
+            kin.axis[0] = a.map(T::c);
             kin.rotation[0] = local;
         } else {
             let rp = kin.rotation[i - 1];
-            kin.origin[i] = kin.origin[i - 1] + rp * t;
-            kin.axis[i] = rp * a;
+            kin.origin[i] = kin.origin[i - 1] + mat_const_vec(&rp, t);
+            kin.axis[i] = mat_const_vec(&rp, a);
             kin.rotation[i] = rp * local;
         }
-        kin.com[i] = kin.origin[i] + kin.rotation[i] * joint.link.com.map(T::c);
+        kin.com[i] = kin.origin[i] + mat_const_vec(&kin.rotation[i], &joint.link.com);
         if INERTIA {
             kin.inertia_world[i] = rotate_inertia(&kin.rotation[i], &joint.link.inertia);
         }
     }
     let carrier = model.payload.joint;
-    kin.payload = kin.origin[carrier] + kin.rotation[carrier] * model.payload.offset.map(T::c);
+    kin.payload =
+        kin.origin[carrier] + mat_const_vec(&kin.rotation[carrier], &model.payload.offset);
     kin
 }
 
