@@ -36,7 +36,7 @@ def test_unknown_builtin_name_lists_the_builtins():
         ({"duration": -1.0}, "duration", "out of range"),
         ({"controller": {"sample_time": 1.0}}, "controller.sample_time", "out of range"),
         ({"controller": {"kind": "mpc"}}, "controller.kind", "mpc"),
-        ({"initial": {"q0": [0.0, 5.0, 0.0]}}, "initial.q[boom]", "out of range"),
+        ({"initial": {"q0": [0.0, 5.0, 0.0]}}, "initial.q0[1]", "out of range"),
         ({"initial": {"low_pressure": 1e9}}, "initial.low_pressure", "out of range"),
         ({"truth": {"payload_mass": 900.0}}, "initial.p_cap[boom]", "holding force"),
         ({"duration": float("nan")}, "duration", "not a finite number"),

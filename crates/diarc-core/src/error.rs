@@ -23,7 +23,7 @@ pub enum ModelError {
         message: String,
     },
     /// A number is outside its allowed closed range.
-    #[error("{field} = {value} is out of range: allowed {min} ..= {max}")]
+    #[error("{field} = {value} is out of range: allowed {}", range_text(*min, *max))]
     OutOfRange {
         /// Dotted path of the field.
         field: String,
@@ -54,7 +54,65 @@ pub enum ModelError {
     },
 }
 
+/// `min ..= max` for people: `> 0` for the positive range of [`check_positive`], `>= min` when
+/// unbounded above, and numbers outside 1e-4 ..= 1e7 in exponent form.
+fn range_text(min: f64, max: f64) -> String {
+    let num = |x: f64| {
+        if x == 0.0 || (1e-4..1e7).contains(&x.abs()) {
+            format!("{x}")
+        } else {
+            format!("{x:e}")
+        }
+    };
+    let unbounded = max == f64::INFINITY || max == f64::MAX;
+    match (min, unbounded) {
+        (m, true) if m == f64::MIN_POSITIVE => "> 0".to_string(),
+        (m, true) => format!(">= {}", num(m)),
+        (m, false) => format!("{} ..= {}", num(m), num(max)),
+    }
+}
+
 impl ModelError {
+    /// The same error with its field rewritten by `f` (e.g. to add the path of the section
+    /// that holds it); errors without a field are returned unchanged.
+    pub fn map_field(self, f: impl FnOnce(String) -> String) -> Self {
+        match self {
+            Self::OutOfRange {
+                field,
+                value,
+                min,
+                max,
+            } => Self::OutOfRange {
+                field: f(field),
+                value,
+                min,
+                max,
+            },
+            Self::NotFinite { field, value } => Self::NotFinite {
+                field: f(field),
+                value,
+            },
+            Self::Invalid {
+                field,
+                value,
+                expected,
+            } => Self::Invalid {
+                field: f(field),
+                value,
+                expected,
+            },
+            other => other,
+        }
+    }
+
+    /// The same error with a leading `from` of its field replaced by `to`.
+    pub fn reprefix(self, from: &str, to: &str) -> Self {
+        self.map_field(|field| match field.strip_prefix(from) {
+            Some(rest) => format!("{to}{rest}"),
+            None => field,
+        })
+    }
+
     /// Shorthand for [`ModelError::Invalid`].
     pub fn invalid(
         field: impl Into<String>,
@@ -137,5 +195,26 @@ mod tests {
         ));
         assert!(check_positive("a", 0.0).is_err());
         assert_eq!(check_positive("a", 2.0), Ok(2.0));
+    }
+
+    #[test]
+    fn ranges_read_as_people_write_them() {
+        let text = |min, max| check_range("x", -1.0, min, max).unwrap_err().to_string();
+        assert!(
+            text(0.0, 1000.0).ends_with("allowed 0 ..= 1000"),
+            "{}",
+            text(0.0, 1000.0)
+        );
+        assert!(text(0.0, f64::MAX).ends_with("allowed >= 0"));
+        assert!(text(1e-5, 0.1).ends_with("allowed 1e-5 ..= 0.1"));
+        let positive = check_positive("x", 0.0).unwrap_err().to_string();
+        assert!(positive.ends_with("allowed > 0"), "{positive}");
+        let e = check_positive("least_squares.rho0", 0.0)
+            .unwrap_err()
+            .reprefix("least_squares.", "controller.estimator.");
+        assert!(
+            e.to_string().starts_with("controller.estimator.rho0 = 0"),
+            "{e}"
+        );
     }
 }

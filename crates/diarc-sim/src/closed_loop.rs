@@ -41,6 +41,7 @@ impl Simulation {
     pub fn new(scenario: Scenario) -> Result<Self, SimError> {
         scenario.validate()?;
         let plant = scenario.plant()?;
+        scenario.check_reach(&plant.arm)?;
         let initial = plant.equilibrium_state(
             &scenario.initial_q(),
             &scenario.disturbance.nominal(),
@@ -121,8 +122,8 @@ impl Simulation {
             Record::default()
         };
         let mut plant = self.plant.clone();
-        let change = s.truth.payload_change;
-        let mut changed = change.is_none();
+        let changes = &s.truth.payload_changes;
+        let mut next_change = 0;
         let mut disturbance = DisturbanceSource::new(s.disturbance.clone());
         let mut sensor = NoisySensor::new(s.sensor_noise);
         let nominal = s.disturbance.nominal();
@@ -138,12 +139,11 @@ impl Simulation {
         'run: for k in 0..=n {
             let t = k as f64 * ts;
             t_reached = t;
-            if !changed
-                && let Some(c) = change
+            while let Some(c) = changes.get(next_change)
                 && t >= c.time
             {
                 plant.payload_mass = c.mass;
-                changed = true;
+                next_change += 1;
             }
             let state = PlantState::from_vector(&x);
             let reference = s.trajectory.reference(t);
@@ -199,12 +199,11 @@ impl Simulation {
             }
             for j in 0..m {
                 let tj = t + f64::from(j) * h;
-                if !changed
-                    && let Some(c) = change
+                while let Some(c) = changes.get(next_change)
                     && tj >= c.time
                 {
                     plant.payload_mass = c.mass;
-                    changed = true;
+                    next_change += 1;
                 }
                 x = rk4_step(|tt, xx| plant.derivative(tt, xx, &u, &d), tj, &x, h);
                 plant_steps += 1;

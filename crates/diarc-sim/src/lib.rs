@@ -20,6 +20,7 @@ pub mod divergence;
 pub mod metrics;
 pub mod noise;
 pub mod outcome;
+pub mod properties;
 pub mod record;
 pub mod testing;
 

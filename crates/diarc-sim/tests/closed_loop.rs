@@ -197,11 +197,13 @@ fn same_seeds_give_bit_identical_records_and_other_seeds_do_not() {
 
 #[test]
 fn payload_change_takes_effect_at_its_time() {
+    // The single-table form of older files is still read as a one-entry schedule.
     let sim = Simulation::new(scenario(&[
         ("duration", "1.0"),
         ("truth.payload_change", "{ time = 0.5, mass = 30.0 }"),
     ]))
     .unwrap();
+    assert_eq!(sim.scenario().truth.payload_changes.len(), 1);
     let r = sim.run(&mut ClosedValve);
     let s = r.record.samples();
     assert_eq!(s[499].theta_true[0], 20.0);
@@ -215,6 +217,28 @@ fn payload_change_takes_effect_at_its_time() {
         "the boom sags under the heavier load"
     );
     assert_eq!(r.metrics.theta_true_final[0], 30.0);
+}
+
+#[test]
+fn payload_schedule_picks_up_and_drops_in_one_run() {
+    let sim = Simulation::new(scenario(&[
+        ("duration", "1.0"),
+        (
+            "truth.payload_changes",
+            "[{ time = 0.3, mass = 40.0 }, { time = 0.6, mass = 0.0 }]",
+        ),
+    ]))
+    .unwrap();
+    let r = sim.run(&mut ClosedValve);
+    let s = r.record.samples();
+    let mass = |k: usize| s[k].theta_true[0];
+    assert_eq!((mass(299), mass(300)), (20.0, 40.0));
+    assert_eq!((mass(599), mass(600), mass(1000)), (40.0, 0.0, 0.0));
+    // With the valves closed the boom sags under 40 kg and springs back up once empty.
+    let boom = |k: usize| s[k].q[1];
+    assert!(boom(599) < boom(299) - 1e-5, "sags after the pick-up");
+    assert!(boom(1000) > boom(599) + 1e-5, "rises after the drop");
+    assert_eq!(r.metrics.theta_true_final[0], 0.0);
 }
 
 #[derive(Default)]

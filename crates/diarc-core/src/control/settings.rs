@@ -68,8 +68,12 @@ impl ControllerSettings {
     pub fn validate(&self) -> Result<(), ModelError> {
         check_range("controller.sample_time", self.sample_time, 1e-5, 0.1)?;
         self.gains.validate("controller.gains")?;
-        self.estimator.validate()?;
-        self.regression.validate()?;
+        self.estimator
+            .validate()
+            .map_err(|e| e.reprefix("least_squares.", "controller.estimator."))?;
+        self.regression
+            .validate()
+            .map_err(|e| e.reprefix("regression.", "controller.regression."))?;
         self.gradient.validate("controller.gradient")?;
         self.pid.validate("controller.pid")
     }

@@ -101,7 +101,7 @@ impl HydraulicParams {
         self.cylinders.map(|c| c.geometry)
     }
 
-    /// Check every field; errors name the dotted path (`hydraulics.cylinder[boom].area_rod`).
+    /// Check every field; errors name the dotted path (`hydraulics.cylinder.boom.area_rod`, as in a scenario file).
     pub fn validate(&self) -> Result<(), ModelError> {
         let n = &self.numerics;
         let (ps, pr) = (self.supply_pressure, self.return_pressure);
@@ -151,10 +151,7 @@ impl HydraulicParams {
             f64::MAX,
         )?;
         for (c, name) in self.cylinders.iter().zip(JOINT_NAMES) {
-            c.validate(
-                &format!("hydraulics.cylinder[{name}]"),
-                n.min_chamber_volume,
-            )?;
+            c.validate(&format!("hydraulics.cylinder.{name}"), n.min_chamber_volume)?;
         }
         Ok(())
     }

@@ -60,43 +60,43 @@ fn unknown_and_missing_fields_are_parse_errors() {
 fn validate_rejects_each_bad_field_by_name() {
     rejects(
         |p| p.cylinders[1].area_rod = -1e-3,
-        "hydraulics.cylinder[boom].area_rod",
+        "hydraulics.cylinder.boom.area_rod",
     );
     rejects(
         |p| p.cylinders[0].area_rod = p.cylinders[0].area_cap,
-        "hydraulics.cylinder[swing].area_rod",
+        "hydraulics.cylinder.swing.area_rod",
     );
     rejects(
         |p| p.cylinders[2].area_cap = f64::NAN,
-        "hydraulics.cylinder[stick].area_cap",
+        "hydraulics.cylinder.stick.area_cap",
     );
     rejects(
         |p| p.cylinders[2].dead_volume_cap = 0.0,
-        "hydraulics.cylinder[stick].dead_volume_cap",
+        "hydraulics.cylinder.stick.dead_volume_cap",
     );
     rejects(
         |p| p.cylinders[2].dead_volume_rod = 1e-4,
-        "hydraulics.cylinder[stick].dead_volume_rod",
+        "hydraulics.cylinder.stick.dead_volume_rod",
     );
     rejects(
         |p| p.cylinders[0].kq_cap = 0.0,
-        "hydraulics.cylinder[swing].kq_cap",
+        "hydraulics.cylinder.swing.kq_cap",
     );
     rejects(
         |p| p.cylinders[0].kq_rod = f64::INFINITY,
-        "hydraulics.cylinder[swing].kq_rod",
+        "hydraulics.cylinder.swing.kq_rod",
     );
     rejects(
         |p| p.cylinders[1].geometry.stroke = 0.0,
-        "hydraulics.cylinder[boom].geometry.stroke",
+        "hydraulics.cylinder.boom.geometry.stroke",
     );
     rejects(
         |p| p.cylinders[1].geometry.b = f64::NAN,
-        "hydraulics.cylinder[boom].geometry.b",
+        "hydraulics.cylinder.boom.geometry.b",
     );
     rejects(
         |p| p.cylinders[1].geometry.offset = f64::NAN,
-        "hydraulics.cylinder[boom].geometry.offset",
+        "hydraulics.cylinder.boom.geometry.offset",
     );
     rejects(
         |p| p.supply_pressure = p.return_pressure,

@@ -1,6 +1,6 @@
 //! Built-in scenarios, embedded in the binary: `paper-constant` (the default),
 //! `paper-gaussian`, and the `robust-*` family that breaks one assumption of the design model
-//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload change,
+//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload picked up and dropped,
 //! sensor noise).
 
 use super::Scenario;

@@ -6,6 +6,7 @@
 //! so a file states only what it changes; unknown keys are rejected.
 
 mod builtin;
+mod reach;
 mod sections;
 mod tree;
 
@@ -170,15 +171,11 @@ impl Scenario {
         self.hydraulics.validate()?;
         self.plant_options
             .validate(self.hydraulics.input_saturation)?;
-        check_range("truth.payload_mass", self.truth.payload_mass, 0.0, 1000.0)?;
-        if let Some(c) = &self.truth.payload_change {
-            check_range("truth.payload_change.time", c.time, 0.0, f64::MAX)?;
-            check_range("truth.payload_change.mass", c.mass, 0.0, 1000.0)?;
-        }
+        check_positive("duration", self.duration)?;
+        self.truth.validate(self.duration)?;
         self.disturbance.validate("disturbance")?;
         self.sensor_noise.validate()?;
         self.trajectory.validate()?;
-        check_positive("duration", self.duration)?;
         if let Some(q0) = &self.initial.q0 {
             for (i, q) in q0.iter().enumerate() {
                 diarc_core::error::check_finite(&format!("initial.q0[{i}]"), *q)?;

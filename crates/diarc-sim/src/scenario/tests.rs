@@ -62,11 +62,11 @@ fn partial_file_overrides_nested_values_and_keeps_the_rest() {
     );
     assert_eq!(s.hydraulics.cylinders[0], d.hydraulics.cylinders[0]);
     assert_eq!(
-        s.truth.payload_change,
-        Some(PayloadChange {
+        s.truth.payload_changes,
+        [PayloadChange {
             time: 1.0,
             mass: 30.0
-        })
+        }]
     );
     assert_eq!(s.trajectory, d.trajectory);
 }
@@ -174,7 +174,7 @@ fn set_overrides_scalars_array_entries_tables_and_kinds() {
         .unwrap();
     s.apply_override("disturbance.torque.1", "12.0").unwrap();
     s.apply_override("name", "my-run").unwrap();
-    s.apply_override("truth.payload_change", "{ time = 3.0, mass = 25.0 }")
+    s.apply_override("truth.payload_changes", "[{ time = 2.0, mass = 25.0 }]")
         .unwrap();
     assert_eq!(s.duration, 2.5);
     assert_eq!(s.hydraulics.cylinders[2].kq_cap, 4e-8);
@@ -185,7 +185,7 @@ fn set_overrides_scalars_array_entries_tables_and_kinds() {
         }
     );
     assert_eq!(s.name, "my-run");
-    assert_eq!(s.truth.payload_change.unwrap().mass, 25.0);
+    assert_eq!(s.truth.payload_changes[0].mass, 25.0);
     s.apply_overrides([
         ("disturbance.kind", "\"sinusoid\""),
         ("disturbance.offset", "[1.0, 2.0, 3.0]"),
@@ -273,6 +273,75 @@ fn changing_the_controller_kind_keeps_its_other_settings() {
         .to_string();
     assert!(
         e.contains("controller.sample_time") && e.contains("0.5"),
+        "{e}"
+    );
+}
+
+#[test]
+fn payload_schedule_is_read_in_both_forms_and_checked_in_order() {
+    let list = Scenario::from_toml_str(
+        "[truth]\npayload_changes = [{ time = 2.0, mass = 40.0 }, { time = 6.0, mass = 20.0 }]\n",
+    )
+    .unwrap();
+    assert_eq!(list.truth.payload_at(1.999), 20.0);
+    assert_eq!(list.truth.payload_at(2.0), 40.0);
+    assert_eq!(list.truth.payload_at(9.0), 20.0);
+    // Written as an array of tables, read back equal.
+    let text = list.to_toml_string();
+    assert!(text.contains("[[truth.payload_changes]]"), "{text}");
+    assert_eq!(Scenario::from_toml_str(&text).unwrap(), list);
+    let json =
+        Scenario::from_json_str(r#"{"truth": {"payload_change": {"time": 1.0, "mass": 5.0}}}"#)
+            .unwrap();
+    assert_eq!(
+        json.truth.payload_changes,
+        [PayloadChange {
+            time: 1.0,
+            mass: 5.0
+        }]
+    );
+    for (changes, field, value) in [
+        (
+            "[{ time = 3.0, mass = 1.0 }, { time = 2.0, mass = 0.0 }]",
+            "truth.payload_changes[1].time",
+            "2",
+        ),
+        (
+            "[{ time = 3.0, mass = 1.0 }, { time = 3.0, mass = 0.0 }]",
+            "truth.payload_changes[1].time",
+            "3",
+        ),
+        (
+            "[{ time = 11.0, mass = 1.0 }]",
+            "truth.payload_changes[0].time",
+            "11",
+        ),
+        (
+            "[{ time = -1.0, mass = 1.0 }]",
+            "truth.payload_changes[0].time",
+            "-1",
+        ),
+        (
+            "[{ time = nan, mass = 1.0 }]",
+            "truth.payload_changes[0].time",
+            "NaN",
+        ),
+        (
+            "[{ time = 1.0, mass = 1.0 }, { time = 2.0, mass = -3.0 }]",
+            "truth.payload_changes[1].mass",
+            "-3",
+        ),
+    ] {
+        let e = Scenario::from_toml_str(&format!("[truth]\npayload_changes = {changes}\n"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(field) && e.contains(value), "{changes}: {e}");
+    }
+    let e = Scenario::from_toml_str("[truth]\npayload_changes = [{ time = 1.0, mas = 1.0 }]\n")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("truth.payload_changes") && e.contains("`mas`"),
         "{e}"
     );
 }

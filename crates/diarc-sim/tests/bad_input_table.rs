@@ -1,0 +1,348 @@
+//! The bad-input table: every numeric field of a scenario, found by walking the serialised
+//! trees of scenarios that together hold every section and every `kind`, is set to NaN, +-inf,
+//! -1 and 0 with `--set`. Each value is either rejected with an error that names the field, or
+//! accepted because [`ACCEPTED`] says that field takes it (and why). Nothing panics.
+
+use std::collections::BTreeSet;
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+use diarc_core::hydraulics::HydraulicParams;
+use diarc_sim::{Scenario, Simulation};
+use toml::{Table, Value};
+
+/// The bad values tried on every numeric field, as `--set` text.
+const BAD: [&str; 5] = ["nan", "inf", "-inf", "-1", "0"];
+
+/// Fields that accept some of the bad values, by path pattern (`*` matches one key or index):
+/// the values accepted (space separated) and why. Every other (field, value) must be rejected.
+/// NaN and +-inf are rejected everywhere.
+const ACCEPTED: &[(&str, &str, &str)] = &[
+    ("truth.payload_mass", "0", "no payload"),
+    ("truth.payload_changes.*.mass", "0", "payload dropped"),
+    ("truth.payload_changes.0.time", "0", "a change at the start"),
+    ("disturbance.torque.*", "-1 0", "any torque"),
+    ("disturbance.mean.*", "-1 0", "any torque"),
+    ("disturbance.sigma.*", "0", "no noise on that joint"),
+    ("disturbance.seed", "0", "any seed"),
+    ("disturbance.before.*", "-1 0", "any torque"),
+    ("disturbance.after.*", "-1 0", "any torque"),
+    ("disturbance.time", "-1 0", "a step before the start"),
+    ("disturbance.offset.*", "-1 0", "any torque"),
+    ("disturbance.amplitude.*", "-1 0", "any sign"),
+    ("disturbance.phase.*", "-1 0", "any phase"),
+    ("sensor_noise.sigma.*", "0", "off"),
+    ("sensor_noise.quantisation.*", "0", "off"),
+    ("sensor_noise.seed", "0", "any seed"),
+    (
+        "plant_options.*",
+        "0",
+        "effect off (coulomb_smoothing_velocity excepted)",
+    ),
+    (
+        "hydraulics.return_pressure",
+        "-1 0",
+        "gauge pressure above the cavitation floor",
+    ),
+    (
+        "controller_model.hydraulics.return_pressure",
+        "-1 0",
+        "gauge pressure above the floor",
+    ),
+    (
+        "*.numerics.pressure_floor",
+        "-1",
+        "below the return pressure",
+    ),
+    ("*.numerics.end_stop_stiffness", "0", "no end-stop spring"),
+    ("*.numerics.end_stop_damping", "0", "no end-stop damper"),
+    (
+        "*.cylinder.*.geometry.sign",
+        "-1",
+        "the rod extends as the joint angle falls",
+    ),
+    (
+        "*.cylinder.*.geometry.offset",
+        "-1 0",
+        "any angle that keeps the triangle closable",
+    ),
+    (
+        "*.*.cylinder.*.geometry.sign",
+        "-1",
+        "the rod extends as the joint angle falls",
+    ),
+    (
+        "*.*.cylinder.*.geometry.offset",
+        "-1 0",
+        "any angle that keeps the triangle closable",
+    ),
+    ("*.*.numerics.end_stop_stiffness", "0", "no end-stop spring"),
+    ("*.*.numerics.end_stop_damping", "0", "no end-stop damper"),
+    (
+        "*.*.numerics.pressure_floor",
+        "-1",
+        "below the return pressure",
+    ),
+    ("initial.low_pressure", "0", "the return pressure"),
+    ("initial.q0.*", "-1 0", "inside the joint range"),
+    (
+        "trajectory.*.*",
+        "-1 0",
+        "inside the joint range over the run (checked against the arm)",
+    ),
+    (
+        "trajectory.*.*.*",
+        "-1 0",
+        "inside the joint range over the run",
+    ),
+    (
+        "trajectory.start_time",
+        "-1 0",
+        "a motion that began before the run",
+    ),
+    (
+        "trajectory.times.0",
+        "-1 0",
+        "samples may start before the run",
+    ),
+    ("controller.gains.ks2.*", "0", "no step-1 robust term"),
+    ("controller.gains.ks3", "0", "no step-2 robust term"),
+    (
+        "controller.gains.fast_compensation_*",
+        "0",
+        "fast compensation off",
+    ),
+    ("controller.estimator.alpha", "0", "no forgetting"),
+    ("controller.estimator.nu", "0", "no normalisation"),
+    ("controller.estimator.theta0.0", "0", "no payload expected"),
+    (
+        "controller.estimator.theta0.*",
+        "-1 0",
+        "any torque inside the bounds",
+    ),
+    (
+        "controller.estimator.bounds.min.*",
+        "-1 0",
+        "below theta0 and the max",
+    ),
+    (
+        "controller.estimator.bounds.max.*",
+        "0",
+        "above theta0 and the min",
+    ),
+    (
+        "controller.regression.viscous_friction.*.*",
+        "-1 0",
+        "any finite known friction matrix B (N m s/rad)",
+    ),
+    ("controller.pid.*.*", "0", "that term off"),
+];
+
+/// Errors that name a field other than the one set, because the value is checked against it
+/// (`theta0` inside the bounds, the trajectory inside the joint range), or that can only name
+/// the section (a wrong type inside the tagged `disturbance` / `trajectory` tables: serde reads
+/// them buffered, without key positions). Pattern, value, what the message names instead.
+const NAMES_OTHER: &[(&str, &str, &str)] = &[
+    (
+        "controller.estimator.bounds.max.*",
+        "-1",
+        "controller.estimator.theta0",
+    ),
+    (
+        "controller.estimator.bounds.min.0",
+        "0",
+        "controller.estimator.theta0",
+    ),
+    ("trajectory.*.*", "-1 0", "trajectory = qd["),
+    ("trajectory.*.*.*", "-1 0", "trajectory = qd["),
+    ("disturbance.seed", "nan inf -inf -1", "disturbance"),
+    ("*.cylinder.*.geometry.*", "-1 0", ".geometry = moment arm"),
+    (
+        "*.*.cylinder.*.geometry.*",
+        "-1 0",
+        ".geometry = moment arm",
+    ),
+];
+
+fn matches(pattern: &str, path: &str) -> bool {
+    let (p, f): (Vec<_>, Vec<_>) = (pattern.split('.').collect(), path.split('.').collect());
+    p.len() == f.len()
+        && p.iter().zip(&f).all(|(p, f)| {
+            *p == "*" || p == f || p.strip_suffix('*').is_some_and(|s| f.starts_with(s))
+        })
+}
+
+fn listed(table: &[(&str, &str, &'static str)], path: &str, value: &str) -> Option<&'static str> {
+    table
+        .iter()
+        .find(|(p, values, _)| matches(p, path) && values.split(' ').any(|v| v == value))
+        .map(|(_, _, why)| *why)
+}
+
+/// The error text with `[i]` written `.i` and a trajectory kind dropped
+/// (`trajectory.quintic.end[0]` -> `trajectory.end.0`), to compare with the `--set` path.
+fn normalised(message: &str) -> String {
+    let mut m = message.replace('[', ".").replace(']', "");
+    for kind in ["pulse_train", "quintic", "sinusoid", "sampled"] {
+        m = m.replace(&format!("trajectory.{kind}."), "trajectory.");
+    }
+    m
+}
+
+/// Scenarios whose trees together hold every field: the default (every always-present
+/// section) and one per optional section and per `kind` of the tagged sections.
+fn bases() -> Vec<(&'static str, Scenario)> {
+    let text = |t: &str| Scenario::from_toml_str(t).unwrap_or_else(|e| panic!("{t}: {e}"));
+    let mut optional = text(
+        "[initial]\nq0 = [0.0, 0.35, -1.4]\n[truth]\n\
+         payload_changes = [{ time = 2.0, mass = 40.0 }, { time = 6.0, mass = 20.0 }]\n",
+    );
+    optional.controller_model.hydraulics = Some(HydraulicParams::default_arm());
+    vec![
+        ("default", Scenario::default()),
+        ("optional sections", optional),
+        (
+            "gaussian disturbance",
+            text(
+                "[disturbance]\nkind = \"gaussian\"\nmean = [30.0, 30.0, 30.0]\nsigma = [5.0, 5.0, 5.0]\nclip_sigmas = 3.0\nseed = 1\n",
+            ),
+        ),
+        (
+            "step disturbance",
+            text(
+                "[disturbance]\nkind = \"step\"\nbefore = [0.0, 0.0, 0.0]\nafter = [30.0, 30.0, 30.0]\ntime = 1.0\n",
+            ),
+        ),
+        (
+            "sinusoid disturbance",
+            text(
+                "[disturbance]\nkind = \"sinusoid\"\noffset = [30.0, 30.0, 30.0]\namplitude = [5.0, 5.0, 5.0]\nfrequency = 0.5\nphase = [0.0, 0.0, 0.0]\n",
+            ),
+        ),
+        (
+            "quintic trajectory",
+            text(
+                "[trajectory]\nkind = \"quintic\"\nstart = [0.0, 0.35, -1.4]\nend = [0.2, 0.5, -1.2]\nstart_time = 1.0\nduration = 3.0\n",
+            ),
+        ),
+        (
+            "sinusoid trajectory",
+            text(
+                "[trajectory]\nkind = \"sinusoid\"\noffset = [0.0, 0.35, -1.4]\namplitude = [0.1, 0.1, 0.1]\nfrequency = [0.5, 0.5, 0.5]\nphase = [0.0, 0.0, 0.0]\n",
+            ),
+        ),
+        (
+            "sampled trajectory",
+            text(
+                "[trajectory]\nkind = \"sampled\"\ntimes = [0.0, 5.0, 10.0]\npositions = [[0.0, 0.35, -1.4], [0.1, 0.4, -1.3], [0.0, 0.35, -1.4]]\n",
+            ),
+        ),
+    ]
+}
+
+/// Every numeric leaf of a tree as a `--set` path (array entries by index).
+fn numeric_paths(prefix: &str, v: &Value, out: &mut Vec<String>) {
+    match v {
+        Value::Float(_) | Value::Integer(_) => out.push(prefix.to_string()),
+        Value::Table(t) => {
+            for (k, v) in t {
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                numeric_paths(&p, v, out);
+            }
+        }
+        Value::Array(a) => {
+            for (i, v) in a.iter().enumerate() {
+                numeric_paths(&format!("{prefix}.{i}"), v, out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// Every (base, path), each path once, from the first base that has it.
+fn fields() -> Vec<(Scenario, String)> {
+    let mut seen = BTreeSet::new();
+    let mut out = Vec::new();
+    for (_, s) in bases() {
+        let mut paths = Vec::new();
+        numeric_paths("", &Value::Table(Table::try_from(&s).unwrap()), &mut paths);
+        for p in paths {
+            if seen.insert(p.clone()) {
+                out.push((s.clone(), p));
+            }
+        }
+    }
+    out
+}
+
+/// What a bad value did: `Ok(())` accepted (scenario and simulation built), `Err(message)`.
+fn outcome(base: &Scenario, path: &str, value: &str) -> Result<(), String> {
+    let mut s = base.clone();
+    catch_unwind(AssertUnwindSafe(|| {
+        s.apply_override(path, value).map_err(|e| e.to_string())?;
+        Simulation::new(s).map(|_| ()).map_err(|e| e.to_string())
+    }))
+    .unwrap_or_else(|_| panic!("--set {path}={value} panicked"))
+}
+
+#[test]
+fn every_numeric_field_rejects_bad_values_by_name_or_is_documented() {
+    let fields = fields();
+    // The walk must reach every section (a regression in `bases` would silently shrink it).
+    for section in [
+        "hydraulics.cylinder.stick.geometry.stroke",
+        "controller_model.hydraulics.bulk_modulus",
+        "truth.payload_changes.1.time",
+        "initial.q0.2",
+        "disturbance.clip_sigmas",
+        "trajectory.times.2",
+        "controller.pid.kff.2",
+        "numerics.plant_step",
+        "logging.decimation",
+    ] {
+        assert!(
+            fields.iter().any(|(_, p)| p == section),
+            "{section} not walked"
+        );
+    }
+    let mut failures = Vec::new();
+    let (mut rejected, mut accepted) = (0, 0);
+    for (base, path) in &fields {
+        for value in BAD {
+            match outcome(base, path, value) {
+                Ok(()) => match listed(ACCEPTED, path, value) {
+                    Some(_) => accepted += 1,
+                    None => failures.push(format!("--set {path}={value} accepted")),
+                },
+                Err(e) => {
+                    rejected += 1;
+                    let named = normalised(&e).contains(path.as_str())
+                        || listed(NAMES_OTHER, path, value).is_some_and(|other| e.contains(other));
+                    if !named {
+                        failures.push(format!("--set {path}={value}: error does not name it: {e}"));
+                    }
+                }
+            }
+        }
+    }
+    eprintln!(
+        "{} numeric fields x {} values: {rejected} rejected by name, {accepted} accepted as documented",
+        fields.len(),
+        BAD.len()
+    );
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn every_documented_acceptance_is_used() {
+    let fields = fields();
+    for (pattern, _, why) in ACCEPTED.iter().chain(NAMES_OTHER) {
+        assert!(
+            fields.iter().any(|(_, p)| matches(pattern, p)),
+            "`{pattern}` ({why}) matches no field"
+        );
+    }
+}

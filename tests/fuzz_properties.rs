@@ -1,0 +1,91 @@
+//! The fuzz properties (`diarc_sim::properties`, also the cargo-fuzz targets in `fuzz/`) as a
+//! bounded proptest suite that runs in CI: 512 cases per target, inputs derived from the seed
+//! corpora (the default URDF and scenario files, mutated) and from raw bytes for the
+//! controller step.
+
+use diarc::sim::Scenario;
+use diarc::sim::properties::{ScenarioInput, check_scenario, check_urdf, fuzz_controller};
+use diarc_core::arm::DEFAULT_ARM_URDF;
+use proptest::prelude::*;
+
+/// Text that looks like URDF, TOML and JSON pieces, so mutations reach past the syntax check.
+fn token() -> impl Strategy<Value = String> {
+    prop_oneof![
+        "[-+]?[0-9]{0,3}(\\.[0-9]{0,3})?(e[-+]?[0-9]{1,3})?",
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("\"".to_string()),
+        Just("<".to_string()),
+        Just("/>".to_string()),
+        Just("[".to_string()),
+        Just("]".to_string()),
+        Just("{".to_string()),
+        Just("=".to_string()),
+        Just("\n".to_string()),
+        "[a-z_]{1,8}",
+    ]
+}
+
+/// `text` with `n` byte ranges replaced by tokens (positions moved to char boundaries).
+fn mutate(text: &str, edits: &[(usize, usize, String)]) -> String {
+    let mut s = text.to_string();
+    for (at, len, with) in edits {
+        let mut a = at % (s.len() + 1);
+        while !s.is_char_boundary(a) {
+            a -= 1;
+        }
+        let mut b = (a + len).min(s.len());
+        while !s.is_char_boundary(b) {
+            b += 1;
+        }
+        s.replace_range(a..b, with);
+    }
+    s
+}
+
+fn edits() -> impl Strategy<Value = Vec<(usize, usize, String)>> {
+    prop::collection::vec((any::<usize>(), 0usize..12, token()), 1..4)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+
+    #[test]
+    fn urdf_loader_never_panics_and_names_the_field(e in edits()) {
+        check_urdf(&mutate(DEFAULT_ARM_URDF, &e));
+    }
+
+    #[test]
+    fn scenario_files_never_panic_and_say_where(
+        name in prop::sample::select(Scenario::builtin_names().to_vec()),
+        e in edits(),
+        json in any::<bool>(),
+    ) {
+        let toml_text = Scenario::builtin_toml(name).unwrap();
+        if json {
+            let text = Scenario::builtin(name).unwrap().to_json_string();
+            check_scenario(ScenarioInput::Json, &mutate(&text, &e));
+        } else {
+            check_scenario(ScenarioInput::Toml, &mutate(toml_text, &e));
+        }
+    }
+
+    #[test]
+    fn overrides_never_panic_and_leave_a_failed_scenario_unchanged(
+        lines in prop::collection::vec(
+            ("(duration|truth\\.payload_mass|hydraulics\\.[a-z_]{3,20}|numerics\\.plant_step|controller\\.sample_time|disturbance\\.torque\\.[0-3]|truth\\.payload_changes|initial\\.q0)",
+             token()),
+            1..4),
+    ) {
+        let text: Vec<String> = lines.iter().map(|(p, v)| format!("{p}={v}")).collect();
+        check_scenario(ScenarioInput::Overrides, &text.join("\n"));
+    }
+
+    #[test]
+    fn every_controller_step_is_finite_saturated_and_flags_non_finite_input(
+        bytes in prop::collection::vec(any::<u8>(), 0..1200),
+    ) {
+        fuzz_controller(&bytes);
+    }
+}
