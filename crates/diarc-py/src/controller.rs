@@ -99,6 +99,12 @@ impl Controller {
             Some(r) if !r.is_none() => reference_from(r)?,
             _ => self.trajectory.reference(t),
         };
+        // The sample time is an input too: a non-finite t gives the flagged closed-valve step.
+        let reference = if t.is_finite() {
+            reference
+        } else {
+            Reference::at_rest(JointVector::repeat(f64::NAN))
+        };
         let output = self.inner.step(&measurement, &reference, t);
         self.steps += 1;
         Ok(ControlStep {

@@ -9,7 +9,15 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
 use crate::convert::{mat3_to_py, vec3, vec3_to_py};
+use crate::errors::model_error;
 use crate::model::Model;
+
+/// The `payload_mass` argument (kg): finite, else `ModelError` (a `ValueError`) with
+/// `field == "payload_mass"`. Not range-checked: an adaptive estimate may be transiently
+/// negative.
+fn payload(py: Python<'_>, payload_mass: f64) -> PyResult<f64> {
+    diarc_core::error::check_finite("payload_mass", payload_mass).map_err(|e| model_error(py, &e))
+}
 
 /// Joint-space mass matrix `M(q)`, shape (3, 3) [kg m^2].
 #[pyfunction]
@@ -19,6 +27,7 @@ pub(crate) fn mass_matrix<'py>(
     q: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let m = arm::mass_matrix(model.get().arm(), &q, payload_mass);
     Ok(mat3_to_py(model.py(), &m))
@@ -33,6 +42,7 @@ pub(crate) fn coriolis_matrix<'py>(
     q_dot: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let q_dot = vec3(q_dot, "q_dot")?;
     let c = arm::coriolis_matrix(model.get().arm(), &q, &q_dot, payload_mass);
@@ -47,6 +57,7 @@ pub(crate) fn gravity_torque<'py>(
     q: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let g = arm::gravity_torque(model.get().arm(), &q, payload_mass);
     Ok(vec3_to_py(model.py(), &g))
@@ -61,6 +72,7 @@ pub(crate) fn nonlinear_effects<'py>(
     q_dot: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let q_dot = vec3(q_dot, "q_dot")?;
     let h = arm::nonlinear_effects(model.get().arm(), &q, &q_dot, payload_mass);
@@ -77,6 +89,7 @@ pub(crate) fn forward_dynamics<'py>(
     tau: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let q_dot = vec3(q_dot, "q_dot")?;
     let tau = vec3(tau, "tau")?;
@@ -94,6 +107,7 @@ pub(crate) fn inverse_dynamics<'py>(
     q_ddot: &Bound<'py, PyAny>,
     payload_mass: f64,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let payload_mass = payload(model.py(), payload_mass)?;
     let q = vec3(q, "q")?;
     let q_dot = vec3(q_dot, "q_dot")?;
     let q_ddot = vec3(q_ddot, "q_ddot")?;

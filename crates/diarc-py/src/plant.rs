@@ -102,10 +102,7 @@ impl Plant {
         torque: &Bound<'py, PyAny>,
         t: f64,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let x = PlantVector::from(vector::<PLANT_STATE_DIM>(x, "x")?);
-        let u = vec3(u, "u")?;
-        let torque = vec3(torque, "torque")?;
-        Ok(x_to_py(py, &self.inner.derivative(t, &x, &u, &torque)))
+        self.derivative_named(py, x, u, (torque, "torque"), t)
     }
 
     /// The static-equilibrium state at `q0`, shape (15,).
@@ -204,6 +201,23 @@ pub(crate) fn cylinder_kinematics<'py>(
     kinematics_dict(py, &s.hydraulics, &q)
 }
 
+impl Plant {
+    /// `x' = f(t, x, u, T)` with the torque argument named as the caller calls it in errors.
+    fn derivative_named<'py>(
+        &self,
+        py: Python<'py>,
+        x: &Bound<'py, PyAny>,
+        u: &Bound<'py, PyAny>,
+        (torque, torque_name): (&Bound<'py, PyAny>, &str),
+        t: f64,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let x = PlantVector::from(vector::<PLANT_STATE_DIM>(x, "x")?);
+        let u = vec3(u, "u")?;
+        let torque = vec3(torque, torque_name)?;
+        Ok(x_to_py(py, &self.inner.derivative(t, &x, &u, &torque)))
+    }
+}
+
 /// `diarc.plant_derivative(x, u, disturbance, scenario=None)`.
 #[pyfunction]
 #[pyo3(signature = (x, u, disturbance, scenario = None, t = 0.0))]
@@ -219,5 +233,5 @@ pub(crate) fn plant_derivative<'py>(
         Some(p) => p.get().clone(),
         None => Plant::from_scenario(py, scenario, None, None)?,
     };
-    plant.derivative(py, x, u, disturbance, t)
+    plant.derivative_named(py, x, u, (disturbance, "disturbance"), t)
 }

@@ -92,20 +92,27 @@ impl Controller for PidController {
         let e_dot = (r.qd_dot - m.q_dot).component_mul(&self.direction);
         let mut raw = JointVector::zeros();
         let mut command = JointVector::zeros();
+        let mut integral = self.integral;
         let mut saturated = false;
         for i in 0..3 {
             let without_i =
                 g.kp[i] * e[i] + g.kd[i] * e_dot[i] + g.kff[i] * r.qd_dot[i] * self.direction[i];
-            let trial = self.integral[i] + e[i] * self.sample_time;
+            let trial = integral[i] + e[i] * self.sample_time;
             let u = without_i + g.ki[i] * trial;
             // Conditional integration: do not integrate further into saturation.
             if u.abs() < self.u_max || u.signum() != e[i].signum() {
-                self.integral[i] = trial;
+                integral[i] = trial;
             }
-            raw[i] = without_i + g.ki[i] * self.integral[i];
+            raw[i] = without_i + g.ki[i] * integral[i];
             command[i] = raw[i].clamp(-self.u_max, self.u_max);
             saturated |= raw[i].abs() >= self.u_max;
         }
+        if !raw.iter().all(|u| u.is_finite()) {
+            // Finite but extreme inputs can still overflow (0 * inf in the D term, found by
+            // fuzzing): close the valves and keep the integrator as it was.
+            return non_finite_output();
+        }
+        self.integral = integral;
         ControlOutput {
             command,
             diagnostics: ControlDiagnostics {

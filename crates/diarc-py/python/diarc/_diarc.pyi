@@ -10,7 +10,9 @@ Conventions for every function below:
 * Results are new, writeable, C-contiguous float64 arrays.
 * ``payload_mass`` is the point payload ``mL`` [kg] at the model's payload frame, entering the
   dynamics linearly (equation (2)): ``M = Mc + mL ML``, ``C = Cc + mL CL``, ``G = Gc + mL GL``.
-  It is not range-checked (an adaptive estimate may be transiently negative).
+  It must be finite (NaN or inf raise ``ModelError`` with ``field == "payload_mass"``) but is
+  not range-checked (an adaptive estimate may be transiently negative). Joint vectors are not
+  checked for finiteness: NaN in gives NaN out.
 """
 
 import os

@@ -1,0 +1,54 @@
+//! Every crash the fuzz campaigns found (`fuzz/`, README "Validation"), kept as a test: the
+//! minimised input as found (`fuzz/regressions/`) and the same failure written out by hand.
+
+use diarc::core::JointVector;
+use diarc::core::control::{Controller, ControllerKind, Measurement, Reference};
+use diarc::sim::properties::{ControllerCase, fuzz_controller};
+
+#[test]
+fn pid_with_extreme_finite_input_closes_the_valves_instead_of_returning_nan() {
+    // Found by the controller_step target: u = [NaN, 10, -10] from the PID.
+    fuzz_controller(include_bytes!(
+        "../fuzz/regressions/controller_step-pid-overflow.bin"
+    ));
+
+    // By hand: kd = 0 times the rate error (f64::MAX - -f64::MAX = inf) is NaN.
+    let case = ControllerCase {
+        kind: ControllerKind::Pid,
+        steps: vec![],
+    };
+    let mut pid = case.controller();
+    let big = JointVector::repeat(f64::MAX);
+    let extreme = Measurement {
+        q: big,
+        q_dot: -big,
+        p_cap: big,
+        p_rod: big,
+    };
+    let r = Reference {
+        qd: big,
+        qd_dot: big,
+        qd_ddot: big,
+        qd_dddot: big,
+    };
+    assert!(extreme.is_finite());
+    let out = pid.step(&extreme, &r, 0.0);
+    assert_eq!(out.command, JointVector::zeros());
+    assert!(out.diagnostics.non_finite_input);
+
+    // The integrator is untouched: the next ordinary step equals a fresh controller's.
+    let ordinary = Measurement {
+        q: JointVector::new(0.01, 0.36, -1.41),
+        q_dot: JointVector::zeros(),
+        p_cap: JointVector::repeat(3e6),
+        p_rod: JointVector::repeat(3e6),
+    };
+    let at_rest = Reference::at_rest(JointVector::new(0.0, 0.35, -1.4));
+    let mut fresh = case.controller();
+    let (a, b) = (
+        pid.step(&ordinary, &at_rest, 1e-3),
+        fresh.step(&ordinary, &at_rest, 1e-3),
+    );
+    assert_eq!(a.command, b.command);
+    assert!(a.command.iter().all(|u| u.is_finite() && *u != 0.0));
+}
