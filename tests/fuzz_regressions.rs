@@ -3,7 +3,7 @@
 
 use diarc::core::JointVector;
 use diarc::core::control::{Controller, ControllerKind, Measurement, Reference};
-use diarc::sim::properties::{ControllerCase, fuzz_controller};
+use diarc::sim::properties::{ControllerCase, fuzz_controller, fuzz_scenario_bytes};
 
 #[test]
 fn pid_with_extreme_finite_input_closes_the_valves_instead_of_returning_nan() {
@@ -51,4 +51,13 @@ fn pid_with_extreme_finite_input_closes_the_valves_instead_of_returning_nan() {
     );
     assert_eq!(a.command, b.command);
     assert!(a.command.iter().all(|u| u.is_finite() && *u != 0.0));
+}
+
+#[test]
+fn a_set_path_nested_too_deep_gives_an_error_that_says_where() {
+    // Found by the scenario target: `--set` lines whose paths nest hundreds of tables; the
+    // error was "recursion limit" with no location.
+    fuzz_scenario_bytes(include_bytes!(
+        "../fuzz/regressions/scenario-deep-override.bin"
+    ));
 }

@@ -1,5 +1,6 @@
 use super::*;
 use crate::disturbance::DisturbanceSpec;
+use crate::error::SimError;
 
 #[test]
 fn embedded_default_file_is_exactly_the_rust_default() {
@@ -344,4 +345,21 @@ fn payload_schedule_is_read_in_both_forms_and_checked_in_order() {
         e.contains("truth.payload_changes") && e.contains("`mas`"),
         "{e}"
     );
+}
+
+#[test]
+fn an_override_nested_too_deep_is_named_not_lost() {
+    // Found by fuzzing: a `--set` path of hundreds of keys made the tree too deep to write, and
+    // the error ("recursion limit") said nowhere where.
+    let path = vec!["truth"; 300].join(".");
+    let mut s = Scenario::default();
+    let e = s.apply_override(&path, "1").unwrap_err();
+    let SimError::Parse { location, .. } = &e else {
+        panic!("{e:?}")
+    };
+    assert!(
+        location.starts_with("truth.truth.truth") && location.contains("300 keys deep"),
+        "{e}"
+    );
+    assert_eq!(s, Scenario::default());
 }

@@ -80,16 +80,63 @@ impl Scenario {
 
     /// Deserialise through TOML text so an error span maps to a dotted key path, then validate.
     fn from_table(tree: Table) -> Result<Self, SimError> {
-        let text = toml::to_string(&tree).map_err(|e| SimError::Parse {
-            message: e.to_string(),
-            location: String::new(),
-        })?;
+        // A tree nested too deep to write or read back (a `--set` path of hundreds of keys,
+        // found by fuzzing) is named by its deepest key path: no scenario key is 8 deep.
+        let too_deep = |message: String| SimError::Parse {
+            message: format!("{message} (keys nested too deep)"),
+            location: deepest_path(&tree),
+        };
+        if depth(&tree) > MAX_DEPTH {
+            return Err(too_deep("recursion limit".to_string()));
+        }
+        let text = toml::to_string(&tree).map_err(|e| too_deep(e.to_string()))?;
         let s: Scenario = toml::from_str(&text).map_err(|e| SimError::Parse {
             message: e.message().to_string(),
             location: key_path_at(&text, e.span()),
         })?;
         s.validate()?;
         Ok(s)
+    }
+}
+
+/// Deeper trees than this are refused before they reach the TOML writer and reader (whose
+/// recursion limits would fail without a location); the deepest scenario key is 6 deep.
+const MAX_DEPTH: usize = 32;
+
+/// The keys to the deepest value of a tree, through tables and arrays.
+fn deepest(v: &Value) -> Vec<String> {
+    let mut best: Vec<String> = Vec::new();
+    let children: Vec<(String, &Value)> = match v {
+        Value::Table(t) => t.iter().map(|(k, v)| (k.clone(), v)).collect(),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (i.to_string(), v))
+            .collect(),
+        _ => return best,
+    };
+    for (k, child) in children {
+        let mut path = vec![k];
+        path.extend(deepest(child));
+        if path.len() > best.len() {
+            best = path;
+        }
+    }
+    best
+}
+
+fn depth(tree: &Table) -> usize {
+    deepest(&Value::Table(tree.clone())).len()
+}
+
+/// The dotted path to the deepest value of a tree (at most 8 keys, then `...`).
+fn deepest_path(tree: &Table) -> String {
+    let path = deepest(&Value::Table(tree.clone()));
+    let shown = path[..path.len().min(8)].join(".");
+    if path.len() > 8 {
+        format!("{shown}... ({} keys deep)", path.len())
+    } else {
+        shown
     }
 }
 
