@@ -61,3 +61,11 @@ fn a_set_path_nested_too_deep_gives_an_error_that_says_where() {
         "../fuzz/regressions/scenario-deep-override.bin"
     ));
 }
+
+#[test]
+fn a_scenario_survives_the_json_round_trip_bit_for_bit() {
+    // Found by the scenario target: sigma.q = 1e-50 read back from JSON one ulp off.
+    fuzz_scenario_bytes(include_bytes!(
+        "../fuzz/regressions/scenario-json-float-roundtrip.bin"
+    ));
+}
