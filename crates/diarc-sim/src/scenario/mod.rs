@@ -9,11 +9,12 @@ mod builtin;
 mod reach;
 mod sections;
 mod tree;
+mod truth;
 
 pub use sections::{
-    ArmSpec, ControllerModel, InitialState, Logging, Numerics, PayloadChange, PerSignal,
-    SensorNoise, Truth, substeps,
+    ArmSpec, ControllerModel, InitialState, Logging, Numerics, PerSignal, SensorNoise, substeps,
 };
+pub use truth::{PayloadChange, Truth};
 
 use std::path::Path;
 

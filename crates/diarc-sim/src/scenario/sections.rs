@@ -1,8 +1,9 @@
-//! The sections of a scenario file other than the core model types: arm source, true
-//! parameters, sensor noise, initial state, controller-model errors, numerics and logging.
+//! The sections of a scenario file other than the core model types: arm source, sensor noise,
+//! initial state, controller-model errors, numerics and logging (the true parameters are in
+//! `truth.rs`).
 //! Each section is `#[serde(default, deny_unknown_fields)]`, so a file states only what it changes.
 
-use diarc_core::error::{ModelError, check_finite, check_positive, check_range};
+use diarc_core::error::{ModelError, check_positive, check_range};
 use diarc_core::hydraulics::HydraulicParams;
 use serde::{Deserialize, Serialize};
 
@@ -24,101 +25,6 @@ impl Default for ArmSpec {
             payload_frame: "stick_tip".to_string(),
         }
     }
-}
-
-/// A change of the true payload during the run: from `time` on, the payload is `mass`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PayloadChange {
-    /// When the payload changes (s), inside the run (`0 ..= duration`).
-    pub time: f64,
-    /// The new payload mass (kg), `0 ..= 1000`.
-    pub mass: f64,
-}
-
-/// The true values of the parameters the controller estimates.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Truth {
-    /// True payload mass `mL` (kg) at the start.
-    pub payload_mass: f64,
-    /// Payload changes during the run (picked up, dropped), in increasing time. The single
-    /// table of older files, `payload_change = { time, mass }`, is read as a one-entry list.
-    #[serde(
-        alias = "payload_change",
-        deserialize_with = "one_or_many",
-        skip_serializing_if = "Vec::is_empty"
-    )]
-    pub payload_changes: Vec<PayloadChange>,
-}
-
-impl Default for Truth {
-    fn default() -> Self {
-        Self {
-            payload_mass: 20.0,
-            payload_changes: Vec::new(),
-        }
-    }
-}
-
-impl Truth {
-    /// Check the masses (0 ..= 1000 kg) and the schedule: times strictly increasing and inside
-    /// the run, `0 ..= duration` (s). Errors name `truth.payload_changes[i].<field>`.
-    pub fn validate(&self, duration: f64) -> Result<(), ModelError> {
-        check_range("truth.payload_mass", self.payload_mass, 0.0, 1000.0)?;
-        let mut earliest = 0.0;
-        for (i, c) in self.payload_changes.iter().enumerate() {
-            let path = format!("truth.payload_changes[{i}]");
-            check_range(&format!("{path}.mass"), c.mass, 0.0, 1000.0)?;
-            check_finite(&format!("{path}.time"), c.time)?;
-            if c.time < earliest || (i > 0 && c.time == earliest) || c.time > duration {
-                let after = if i == 0 {
-                    "at or after 0 s".to_string()
-                } else {
-                    format!("after the previous change at {earliest} s")
-                };
-                return Err(ModelError::invalid(
-                    format!("{path}.time"),
-                    c.time,
-                    format!(
-                        "a time {after} and at most the duration {duration} s (changes in increasing time)"
-                    ),
-                ));
-            }
-            earliest = c.time;
-        }
-        Ok(())
-    }
-
-    /// The payload mass (kg) at time `t` (s).
-    pub fn payload_at(&self, t: f64) -> f64 {
-        self.payload_changes
-            .iter()
-            .take_while(|c| c.time <= t)
-            .last()
-            .map_or(self.payload_mass, |c| c.mass)
-    }
-}
-
-/// A list of payload changes, or (older files) one change as a table. Errors inside either
-/// form are the ones of [`PayloadChange`] (unknown key, wrong type).
-fn one_or_many<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<PayloadChange>, D::Error> {
-    use serde::de::value::{MapAccessDeserializer, SeqAccessDeserializer};
-
-    struct OneOrMany;
-    impl<'de> serde::de::Visitor<'de> for OneOrMany {
-        type Value = Vec<PayloadChange>;
-        fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-            f.write_str("a list of { time, mass } tables (or one such table)")
-        }
-        fn visit_seq<A: serde::de::SeqAccess<'de>>(self, a: A) -> Result<Self::Value, A::Error> {
-            Vec::deserialize(SeqAccessDeserializer::new(a))
-        }
-        fn visit_map<A: serde::de::MapAccess<'de>>(self, a: A) -> Result<Self::Value, A::Error> {
-            PayloadChange::deserialize(MapAccessDeserializer::new(a)).map(|c| vec![c])
-        }
-    }
-    d.deserialize_any(OneOrMany)
 }
 
 /// One value per measured signal (q in rad, q' in rad/s, P1 and P2 in Pa).

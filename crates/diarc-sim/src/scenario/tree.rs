@@ -280,3 +280,7 @@ fn key_path_at(text: &str, span: Option<std::ops::Range<usize>>) -> String {
         (None, None) => String::new(),
     }
 }
+
+#[cfg(test)]
+#[path = "tree_tests.rs"]
+mod tests;
