@@ -14,6 +14,18 @@ static GLOBAL: Counting = Counting;
 fn run_allocations(duration: &str, logging: &str, scenario: &str) -> u64 {
     let mut s = Scenario::builtin(scenario).unwrap();
     s.apply_overrides([("duration", duration), ("logging.enabled", logging)])
+        .or_else(|_| {
+            // Payload changes must fall inside the run: move them into the short one, so its
+            // loop applies them too.
+            s.apply_overrides([
+                ("duration", duration),
+                ("logging.enabled", logging),
+                (
+                    "truth.payload_changes",
+                    "[{ time = 0.05, mass = 40.0 }, { time = 0.1, mass = 20.0 }]",
+                ),
+            ])
+        })
         .unwrap();
     let sim = Simulation::new(s).unwrap();
     let mut controller = sim.controller().unwrap();
