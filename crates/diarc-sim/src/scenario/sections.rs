@@ -1,5 +1,6 @@
-//! The sections of a scenario file other than the core model types: arm source, true
-//! parameters, sensor noise, initial state, controller-model errors, numerics and logging.
+//! The sections of a scenario file other than the core model types: arm source, sensor noise,
+//! initial state, controller-model errors, numerics and logging (the true parameters are in
+//! `truth.rs`).
 //! Each section is `#[serde(default, deny_unknown_fields)]`, so a file states only what it changes.
 
 use diarc_core::error::{ModelError, check_positive, check_range};
@@ -22,36 +23,6 @@ impl Default for ArmSpec {
         Self {
             urdf: "default".to_string(),
             payload_frame: "stick_tip".to_string(),
-        }
-    }
-}
-
-/// A change of the true payload during the run.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PayloadChange {
-    /// When the payload changes (s).
-    pub time: f64,
-    /// The new payload mass (kg).
-    pub mass: f64,
-}
-
-/// The true values of the parameters the controller estimates.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
-pub struct Truth {
-    /// True payload mass `mL` (kg) at the start.
-    pub payload_mass: f64,
-    /// Optional payload change during the run.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub payload_change: Option<PayloadChange>,
-}
-
-impl Default for Truth {
-    fn default() -> Self {
-        Self {
-            payload_mass: 20.0,
-            payload_change: None,
         }
     }
 }
@@ -183,20 +154,9 @@ impl ControllerModel {
             0.01,
             100.0,
         )?;
-        self.apply(plant).validate().map_err(|e| match e {
-            ModelError::OutOfRange {
-                field,
-                value,
-                min,
-                max,
-            } => ModelError::OutOfRange {
-                field: format!("controller_model.{field}"),
-                value,
-                min,
-                max,
-            },
-            other => other,
-        })
+        self.apply(plant)
+            .validate()
+            .map_err(|e| e.map_field(|f| format!("controller_model.{f}")))
     }
 }
 

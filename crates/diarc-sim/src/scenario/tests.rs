@@ -62,11 +62,11 @@ fn partial_file_overrides_nested_values_and_keeps_the_rest() {
     );
     assert_eq!(s.hydraulics.cylinders[0], d.hydraulics.cylinders[0]);
     assert_eq!(
-        s.truth.payload_change,
-        Some(PayloadChange {
+        s.truth.payload_changes,
+        [PayloadChange {
             time: 1.0,
             mass: 30.0
-        })
+        }]
     );
     assert_eq!(s.trajectory, d.trajectory);
 }
@@ -174,7 +174,7 @@ fn set_overrides_scalars_array_entries_tables_and_kinds() {
         .unwrap();
     s.apply_override("disturbance.torque.1", "12.0").unwrap();
     s.apply_override("name", "my-run").unwrap();
-    s.apply_override("truth.payload_change", "{ time = 3.0, mass = 25.0 }")
+    s.apply_override("truth.payload_changes", "[{ time = 2.0, mass = 25.0 }]")
         .unwrap();
     assert_eq!(s.duration, 2.5);
     assert_eq!(s.hydraulics.cylinders[2].kq_cap, 4e-8);
@@ -185,7 +185,7 @@ fn set_overrides_scalars_array_entries_tables_and_kinds() {
         }
     );
     assert_eq!(s.name, "my-run");
-    assert_eq!(s.truth.payload_change.unwrap().mass, 25.0);
+    assert_eq!(s.truth.payload_changes[0].mass, 25.0);
     s.apply_overrides([
         ("disturbance.kind", "\"sinusoid\""),
         ("disturbance.offset", "[1.0, 2.0, 3.0]"),
