@@ -127,7 +127,9 @@ impl Simulation {
         let mut disturbance = DisturbanceSource::new(s.disturbance.clone());
         let mut sensor = NoisySensor::new(s.sensor_noise);
         let nominal = s.disturbance.nominal();
-        let mut metrics = MetricsAccumulator::new(s.duration, plant.hydraulics.input_saturation);
+        let mut metrics =
+            MetricsAccumulator::new(s.duration, plant.hydraulics.input_saturation, ts);
+        let max_saturated = s.numerics.max_saturated_time;
         let stop_at_bound = s.numerics.stop_at_pressure_bound;
         let mut x: PlantVector = self.initial.to_vector();
         let mut plant_steps = 0u64;
@@ -191,6 +193,21 @@ impl Simulation {
                     time: t,
                     quantity: "controller input (measurement or reference not finite)".to_string(),
                     value,
+                };
+                break 'run;
+            }
+            if max_saturated > 0.0
+                && let Some((joint, stretch)) = metrics.stretches.current()
+                && stretch >= max_saturated - 1e-12
+            {
+                outcome = Outcome::Diverged {
+                    time: t,
+                    quantity: format!(
+                        "valve command of joint {} saturated for {stretch} s \
+                         (numerics.max_saturated_time = {max_saturated} s)",
+                        self.joint_names[joint]
+                    ),
+                    value: stretch,
                 };
                 break 'run;
             }

@@ -22,6 +22,7 @@ pub mod noise;
 pub mod outcome;
 pub mod properties;
 pub mod record;
+pub mod saturation;
 pub mod testing;
 
 pub use closed_loop::Simulation;

@@ -3,6 +3,7 @@
 //! (final values, the time each enters and stays within 5 %), and cost (steps, wall time,
 //! real-time factor). All over every control sample, from the true state.
 
+use crate::saturation::SaturationStretches;
 use diarc_core::{JointVector, ParamVector};
 use serde::{Deserialize, Serialize};
 
@@ -61,6 +62,12 @@ pub struct Metrics {
     pub saturated_fraction: [f64; 3],
     /// Fraction of control samples with any joint saturated (or the controller flagging it).
     pub saturated_fraction_any: f64,
+    /// Per joint, the longest stretch of consecutive saturated commands (s; 0 if never).
+    #[serde(default)]
+    pub longest_saturation: [f64; 3],
+    /// When each joint's longest saturated stretch began (s; `None` if never saturated).
+    #[serde(default)]
+    pub longest_saturation_start: [Option<f64>; 3],
     /// Final estimate `theta^ = [mL, Tn1, Tn2, Tn3]` (kg, N m).
     pub theta_hat_final: [f64; 4],
     /// Final true parameters (kg, N m).
@@ -99,14 +106,16 @@ pub(crate) struct MetricsAccumulator {
     max_abs_u: JointVector,
     saturated: [u64; 3],
     saturated_any: u64,
+    /// Saturation stretches (the simulator also reads the current one).
+    pub stretches: SaturationStretches,
     theta_hat: ParamVector,
     theta_true: ParamVector,
     inside_since: [Option<f64>; 4],
 }
 
 impl MetricsAccumulator {
-    /// For a run of `duration` s with valve limit `u_max` (V).
-    pub fn new(duration: f64, u_max: f64) -> Self {
+    /// For a run of `duration` s with valve limit `u_max` (V) and control period `period` (s).
+    pub fn new(duration: f64, u_max: f64, period: f64) -> Self {
         Self {
             last_second_from: duration - 1.0 - 1e-9,
             u_max,
@@ -117,6 +126,7 @@ impl MetricsAccumulator {
             max_abs_u: JointVector::zeros(),
             saturated: [0; 3],
             saturated_any: 0,
+            stretches: SaturationStretches::new(period),
             theta_hat: ParamVector::zeros(),
             theta_true: ParamVector::zeros(),
             inside_since: [None; 4],
@@ -136,6 +146,7 @@ impl MetricsAccumulator {
     ) {
         self.n += 1;
         let mut any = saturated_flag;
+        let mut per_joint = [false; 3];
         for i in 0..3 {
             let e = z1[i].abs();
             self.max_abs_z1[i] = self.max_abs_z1[i].max(e);
@@ -146,9 +157,11 @@ impl MetricsAccumulator {
             self.max_abs_u[i] = self.max_abs_u[i].max(u[i].abs());
             if u[i].abs() >= self.u_max {
                 self.saturated[i] += 1;
+                per_joint[i] = true;
                 any = true;
             }
         }
+        self.stretches.update(t, per_joint);
         self.saturated_any += u64::from(any);
         for j in 0..4 {
             let band = CONVERGENCE_BAND * theta_true[j].abs();
@@ -189,6 +202,8 @@ impl MetricsAccumulator {
             max_abs_u: self.max_abs_u.into(),
             saturated_fraction: self.saturated.map(|c| c as f64 / n),
             saturated_fraction_any: self.saturated_any as f64 / n,
+            longest_saturation: self.stretches.longest(),
+            longest_saturation_start: self.stretches.longest_start(),
             theta_hat_final: self.theta_hat.into(),
             theta_true_final: self.theta_true.into(),
             theta_error_relative_final: rel.into(),
@@ -214,7 +229,7 @@ mod tests {
 
     #[test]
     fn convergence_time_is_when_the_estimate_enters_and_stays_in_the_band() {
-        let mut m = MetricsAccumulator::new(3.0, 10.0);
+        let mut m = MetricsAccumulator::new(3.0, 10.0, 1e-3);
         let truth = ParamVector::new(20.0, 30.0, 30.0, 0.0);
         let z = JointVector::zeros();
         // mass: outside, inside at 1, out at 2, back in at 2.5; torque 1 always inside;
@@ -254,7 +269,7 @@ mod tests {
 
     #[test]
     fn error_statistics_cover_the_run_and_the_last_second() {
-        let mut m = MetricsAccumulator::new(2.0, 10.0);
+        let mut m = MetricsAccumulator::new(2.0, 10.0, 1e-3);
         let p = ParamVector::zeros();
         for k in 0..=20 {
             let t = k as f64 * 0.1;

@@ -316,3 +316,63 @@ fn logging_disabled_records_nothing_but_still_measures() {
         "{json}"
     );
 }
+
+/// Holds the boom valve wide open (a stuck spool) and the others closed.
+struct StuckBoomValve;
+
+impl Controller for StuckBoomValve {
+    fn step(&mut self, m: &Measurement, r: &Reference, _t: f64) -> ControlOutput {
+        ControlOutput {
+            command: JointVector::new(0.0, 10.0, 0.0),
+            diagnostics: diarc_core::control::ControlDiagnostics {
+                z1: m.q - r.qd,
+                saturated: true,
+                ..Default::default()
+            },
+        }
+    }
+    fn reset(&mut self) {}
+}
+
+#[test]
+fn a_long_saturated_stretch_stops_the_run_when_configured_and_is_reported_otherwise() {
+    // The boom valve stays at +10 V from t = 0: 50 saturated samples are 0.05 s.
+    let limited = Simulation::new(scenario(&[
+        ("duration", "1.0"),
+        ("numerics.max_saturated_time", "0.05"),
+        ("numerics.stop_at_pressure_bound", "false"),
+    ]))
+    .unwrap();
+    let r = limited.run(&mut StuckBoomValve);
+    let Outcome::Diverged {
+        time,
+        quantity,
+        value,
+    } = &r.outcome
+    else {
+        panic!("expected a stop, got {:?}", r.outcome);
+    };
+    assert!((time - 0.049).abs() < 1e-12, "stopped at {time}");
+    assert!((value - 0.05).abs() < 1e-12);
+    let boom = &limited.joint_names()[1];
+    assert!(quantity.contains(boom.as_str()), "{quantity}");
+    assert!(
+        quantity.contains("numerics.max_saturated_time"),
+        "{quantity}"
+    );
+    assert_eq!(r.record.last().unwrap().t, *time);
+    assert!((r.metrics.longest_saturation[1] - 0.05).abs() < 1e-12);
+    assert_eq!(r.metrics.longest_saturation_start[1], Some(0.0));
+    assert_eq!(r.metrics.longest_saturation[0], 0.0);
+    assert_eq!(r.metrics.longest_saturation_start[0], None);
+
+    // Without the limit the same run goes on (the stretch keeps growing) and is reported.
+    let unlimited = Simulation::new(scenario(&[
+        ("duration", "0.2"),
+        ("numerics.stop_at_pressure_bound", "false"),
+    ]))
+    .unwrap();
+    let r = unlimited.run(&mut StuckBoomValve);
+    assert_eq!(r.outcome, Outcome::Completed);
+    assert!((r.metrics.longest_saturation[1] - 0.201).abs() < 1e-12);
+}

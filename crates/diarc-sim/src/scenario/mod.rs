@@ -191,6 +191,12 @@ impl Scenario {
         self.controller.validate()?;
         self.controller_model.validate(&self.hydraulics)?;
         substeps(self.numerics.plant_step, self.control_period())?;
+        check_range(
+            "numerics.max_saturated_time",
+            self.numerics.max_saturated_time,
+            0.0,
+            f64::MAX,
+        )?;
         if self.duration < self.control_period() {
             return Err(ModelError::invalid(
                 "duration",

@@ -170,6 +170,9 @@ pub struct Numerics {
     /// ceiling (`hydraulics.numerics`); when false the pressure is clamped there and the run
     /// goes on (cavitation / relief).
     pub stop_at_pressure_bound: bool,
+    /// Stop the run (as diverged, naming the joint) when a valve command stays at its limit
+    /// for this long (s); 0 never stops (the summary still reports the longest stretch).
+    pub max_saturated_time: f64,
 }
 
 impl Default for Numerics {
@@ -177,6 +180,7 @@ impl Default for Numerics {
         Self {
             plant_step: 1.0e-4,
             stop_at_pressure_bound: true,
+            max_saturated_time: 0.0,
         }
     }
 }

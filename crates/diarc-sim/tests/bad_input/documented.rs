@@ -70,6 +70,11 @@ pub const ACCEPTED: &[(&str, &str, &str)] = &[
         "-1",
         "below the return pressure",
     ),
+    (
+        "numerics.max_saturated_time",
+        "0",
+        "never stop on saturation",
+    ),
     ("initial.low_pressure", "0", "the return pressure"),
     ("initial.q0.*", "-1 0", "inside the joint range"),
     (
