@@ -49,7 +49,17 @@ fn edits() -> impl Strategy<Value = Vec<(usize, usize, String)>> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 512, ..ProptestConfig::default() })]
+    // A fixed seed keeps CI reproducible (set PROPTEST_RNG_SEED, and PROPTEST_CASES, to explore
+    // further: a 20,000-case run found the two bugs fixed on 2026-12-13).
+    #![proptest_config(ProptestConfig {
+        cases: 512,
+        rng_seed: if std::env::var_os("PROPTEST_RNG_SEED").is_some() {
+            ProptestConfig::default().rng_seed
+        } else {
+            proptest::test_runner::RngSeed::Fixed(20_261_213)
+        },
+        ..ProptestConfig::default()
+    })]
 
     #[test]
     fn urdf_loader_never_panics_and_names_the_field(e in edits()) {

@@ -69,3 +69,46 @@ fn a_scenario_survives_the_json_round_trip_bit_for_bit() {
         "../fuzz/regressions/scenario-json-float-roundtrip.bin"
     ));
 }
+
+#[test]
+fn adaptive_laws_with_a_huge_finite_angle_hold_their_estimate_instead_of_turning_nan() {
+    // Found by a 20,000-case run of tests/fuzz_properties.rs: q = f64::MAX (finite) overflowed
+    // the estimator update and the estimate became NaN. The update is now discarded, the step
+    // flagged and the valves closed; the estimate is the previous one.
+    let extreme = Measurement {
+        q: JointVector::new(f64::MAX, 1.297683e-318, -1.4),
+        q_dot: JointVector::zeros(),
+        p_cap: JointVector::repeat(3e6),
+        p_rod: JointVector::repeat(3e6),
+    };
+    let at_rest = Reference::at_rest(JointVector::new(0.0, 0.35, -1.4));
+    for kind in [ControllerKind::Diarc, ControllerKind::DirectArc] {
+        let case = ControllerCase {
+            kind,
+            steps: vec![],
+        };
+        let mut c = case.controller();
+        let first = c.step(&at_rest_measurement(), &at_rest, 0.0);
+        for k in 1..20 {
+            let out = c.step(&extreme, &at_rest, k as f64 * 1e-3);
+            assert!(
+                out.diagnostics.theta_hat.iter().all(|x| x.is_finite()),
+                "{kind:?}"
+            );
+            if out.diagnostics.non_finite_input {
+                assert_eq!(out.command, JointVector::zeros(), "{kind:?}");
+            }
+            assert!(out.command.iter().all(|u| u.is_finite() && u.abs() <= 10.0));
+        }
+        assert!(first.diagnostics.theta_hat.iter().all(|x| x.is_finite()));
+    }
+}
+
+fn at_rest_measurement() -> Measurement {
+    Measurement {
+        q: JointVector::new(0.0, 0.35, -1.4),
+        q_dot: JointVector::zeros(),
+        p_cap: JointVector::repeat(3e6),
+        p_rod: JointVector::repeat(3e6),
+    }
+}

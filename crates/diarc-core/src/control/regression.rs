@@ -119,6 +119,15 @@ pub struct FilteredRegressor {
 }
 
 impl FilteredRegressor {
+    /// Whether every filter state is finite.
+    pub fn is_finite(&self) -> bool {
+        let finite = |v: &JointVector| v.iter().all(|x| x.is_finite());
+        finite(&self.x_y)
+            && finite(&self.x_psi)
+            && self.x_one.is_finite()
+            && self.previous.is_none_or(|(a, b)| finite(&a) && finite(&b))
+    }
+
     /// A regressor with zero filter states; fails on invalid settings.
     pub fn new(settings: RegressionSettings) -> Result<Self, ModelError> {
         settings.validate()?;

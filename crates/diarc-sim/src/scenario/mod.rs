@@ -204,9 +204,41 @@ impl Scenario {
                 format!("at least one control period ({} s)", self.control_period()),
             ));
         }
-        self.logging.validate()
+        let ts = self.control_period();
+        let steps = self.duration / ts;
+        if steps > MAX_CONTROL_STEPS {
+            return Err(ModelError::invalid(
+                "duration",
+                self.duration,
+                format!(
+                    "at most {MAX_CONTROL_STEPS:e} control periods ({} s at sample_time {ts} s)",
+                    MAX_CONTROL_STEPS * ts
+                ),
+            ));
+        }
+        self.logging.validate()?;
+        let recorded = steps / f64::from(self.logging.decimation);
+        if self.logging.enabled && recorded > MAX_RECORDED_SAMPLES {
+            return Err(ModelError::invalid(
+                "logging.decimation",
+                self.logging.decimation,
+                format!(
+                    "at least {} for a {} s run (at most {MAX_RECORDED_SAMPLES:e} recorded \
+                     samples), or logging.enabled = false",
+                    (steps / MAX_RECORDED_SAMPLES).ceil(),
+                    self.duration
+                ),
+            ));
+        }
+        Ok(())
     }
 }
+
+/// Most control periods in one run: 1e8 (27.8 h at 1 kHz, about half an hour of computing);
+/// validation samples the whole reference, so an absurd duration must fail, not hang.
+pub const MAX_CONTROL_STEPS: f64 = 1e8;
+/// Most samples one run records in memory (and streams to observers): 1e7 (about 5 GB).
+pub const MAX_RECORDED_SAMPLES: f64 = 1e7;
 
 #[cfg(test)]
 mod tests;

@@ -87,6 +87,9 @@ fn switching_a_kind_does_not_inherit_the_old_kinds_fields() {
 fn unknown_key_is_rejected_naming_the_key_and_its_path() {
     for (text, path, key) in [
         ("durration = 3.0\n", "durration", "durration"),
+        // Fuzz finding: a quoted key holding `=` had no location.
+        ("\"=duration\" = 3.0\n", "=duration", "=duration"),
+        ("[numerics]\n'a=b' = 1\n", "numerics.a=b", "a=b"),
         (
             "[numerics]\nplant_stepp = 1e-4\n",
             "numerics.plant_stepp",
@@ -275,4 +278,27 @@ fn changing_the_controller_kind_keeps_its_other_settings() {
         e.contains("controller.sample_time") && e.contains("0.5"),
         "{e}"
     );
+}
+
+#[test]
+fn absurd_durations_and_records_are_refused_by_name() {
+    let mut s = Scenario::default();
+    s.apply_override("duration", "5e99").unwrap_err();
+    let err = s.apply_override("duration", "2e5").unwrap_err().to_string();
+    assert!(
+        err.contains("duration") && err.contains("control periods"),
+        "{err}"
+    );
+    // 2e4 s at 1 kHz is 2e7 samples: too many to record every one, fine with decimation 2.
+    let err = s.apply_override("duration", "2e4").unwrap_err().to_string();
+    assert!(
+        err.contains("logging.decimation") && err.contains("at least 2"),
+        "{err}"
+    );
+    s.apply_overrides([("logging.decimation", "2"), ("duration", "2e4")])
+        .unwrap();
+    let mut quiet = Scenario::default();
+    quiet
+        .apply_overrides([("logging.enabled", "false"), ("duration", "9e4")])
+        .unwrap();
 }

@@ -259,10 +259,12 @@ fn key_path_at(text: &str, span: Option<std::ops::Range<usize>>) -> String {
         .map(|l| l.trim_matches(|c| c == '[' || c == ']').trim().to_string());
     let key = if line.starts_with('[') {
         None
+    } else if let Some(quoted) = line.strip_prefix('"').or_else(|| line.strip_prefix('\'')) {
+        // A quoted key may itself contain `=` (found by fuzzing: `"=duration" = 1`).
+        let quote = if line.starts_with('"') { '"' } else { '\'' };
+        quoted.split(quote).next().map(str::to_string)
     } else {
-        line.split('=')
-            .next()
-            .map(|k| k.trim().trim_matches('"').to_string())
+        line.split('=').next().map(|k| k.trim().to_string())
     };
     let here = if line.starts_with('[') {
         Some(

@@ -89,6 +89,8 @@ pub(crate) struct AdaptationReport {
     pub resets: u64,
     pub projection_active: bool,
     pub rate_limited: bool,
+    /// The update overflowed and was discarded (the estimate held).
+    pub non_finite_update: bool,
 }
 
 /// The adaptation in use. Held by value (not boxed) so the controller is one flat,
@@ -139,14 +141,29 @@ impl Adaptation {
                 regressor,
                 estimator,
             } => {
+                // A finite but extreme measurement can overflow the filters or the update:
+                // keep the previous regressor and estimator state rather than a NaN.
+                let (saved_regressor, saved_estimator) = (regressor.clone(), estimator.clone());
                 let (y, psi) = regressor.update(inputs, dt);
                 let d = estimator.update(&y, &psi, dt);
+                if !(estimator.is_finite() && regressor.is_finite()) {
+                    *regressor = saved_regressor;
+                    *estimator = saved_estimator;
+                    return AdaptationReport {
+                        gamma_min_eigenvalue: d.gamma_min_eigenvalue,
+                        gamma_max_eigenvalue: d.gamma_max_eigenvalue,
+                        resets: d.resets,
+                        non_finite_update: true,
+                        ..Default::default()
+                    };
+                }
                 AdaptationReport {
                     gamma_min_eigenvalue: d.gamma_min_eigenvalue,
                     gamma_max_eigenvalue: d.gamma_max_eigenvalue,
                     resets: d.resets,
                     projection_active: d.projection_active,
                     rate_limited: d.rate_limited,
+                    non_finite_update: false,
                 }
             }
             Self::Gradient(g) => {
@@ -171,12 +188,12 @@ impl Adaptation {
             let mut rate = g.gamma.component_mul(tau);
             let norm = rate.component_div(&g.scale).norm();
             report.rate_limited = norm > g.rate_limit || !norm.is_finite();
-            if report.rate_limited {
-                rate *= if norm.is_finite() {
-                    g.rate_limit / norm
-                } else {
-                    0.0
-                };
+            if !norm.is_finite() {
+                // An overflowed adaptation function: hold the estimate (NaN * 0 is NaN).
+                rate = BetaVector::zeros();
+                report.non_finite_update = true;
+            } else if report.rate_limited {
+                rate *= g.rate_limit / norm;
             }
             report.projection_active = g.bounds.project(&g.beta, &mut rate);
             g.rate = rate;

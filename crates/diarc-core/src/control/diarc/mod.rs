@@ -265,7 +265,9 @@ impl DiarcController {
                 saturated: s2.saturated,
                 projection_active: report.projection_active,
                 rate_limited: report.rate_limited,
-                non_finite_input: false,
+                // An overflowed estimator update counts as a non-finite input: `step` then
+                // closes the valves, and the estimate was held.
+                non_finite_input: report.non_finite_update,
             },
         }
     }
@@ -277,7 +279,7 @@ impl Controller for DiarcController {
             return non_finite_output();
         }
         let out = self.control(measurement, reference);
-        if out.command.iter().all(|u| u.is_finite()) {
+        if !out.diagnostics.non_finite_input && out.command.iter().all(|u| u.is_finite()) {
             out
         } else {
             // A finite but extreme measurement can still overflow the law: close the valves.

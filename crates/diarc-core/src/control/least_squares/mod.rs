@@ -85,6 +85,14 @@ fn symmetrise(m: &ParamMatrix) -> ParamMatrix {
 }
 
 impl LeastSquares {
+    /// Whether the estimate, its rate and the information matrix are all finite.
+    pub fn is_finite(&self) -> bool {
+        self.theta_n.iter().all(|v| v.is_finite())
+            && self.rate_n.iter().all(|v| v.is_finite())
+            && self.information.iter().all(|v| v.is_finite())
+            && self.gamma.iter().all(|v| v.is_finite())
+    }
+
     /// An estimator at `theta0` with `Gamma = rho0 I`; fails on invalid settings.
     pub fn new(settings: LeastSquaresSettings) -> Result<Self, ModelError> {
         settings.validate()?;
