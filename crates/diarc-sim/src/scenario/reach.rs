@@ -1,6 +1,8 @@
 //! The checks of a scenario that need its arm: the reference trajectory and the initial joint
-//! angles must stay inside the URDF joint ranges, and each cylinder must keep a moment arm of
-//! one sign there (a triangle that goes flat makes the joint uncontrollable by its cylinder).
+//! angles must stay inside the URDF joint ranges, each cylinder must keep a moment arm of
+//! one sign there (a triangle that goes flat makes the joint uncontrollable by its cylinder),
+//! and the plant's rods must stay inside their strokes there (a reference past an end stop
+//! cannot be tracked: the run would end at the stop).
 
 use diarc_core::arm::ArmModel;
 use diarc_core::error::ModelError;
@@ -32,6 +34,32 @@ fn check_moment_arms(
                 format!(
                     "a moment arm of one sign and at least {MIN_MOMENT_ARM} m/rad wherever the \
                      run goes (a, b, offset give a triangle that does not go flat)"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Check that each plant cylinder's rod extension `xL(q)` (m, (5)) lies in `0 ..= stroke` at
+/// the joint angles `q` (rad; time `t` in s for the message). The error names the cylinder's
+/// geometry: `a`, `b`, `sign`, `offset`, `l_min` and `stroke` together set where the rod is.
+fn check_strokes(
+    h: &HydraulicParams,
+    arm: &ArmModel,
+    q: &[f64; 3],
+    t: f64,
+) -> Result<(), ModelError> {
+    for (i, (c, j)) in h.cylinders.iter().zip(&arm.joints).enumerate() {
+        let e = c.geometry.extension(q[i]);
+        if !(0.0..=c.geometry.stroke).contains(&e) {
+            return Err(ModelError::invalid(
+                format!("hydraulics.cylinder.{}.geometry", j.name),
+                format!("rod extension xL = {e} m at q = {} rad (t = {t} s)", q[i]),
+                format!(
+                    "a rod extension inside the stroke 0 ..= {} m wherever the run goes (past \
+                     it the joint sits on its cylinder's end stop)",
+                    c.geometry.stroke
                 ),
             ));
         }
@@ -89,6 +117,13 @@ impl Scenario {
                 check_moment_arms(path, h, arm, &[qd[0], qd[1], qd[2]], t)?;
             }
         }
+        // The plant's rods (the controller model's strokes bound nothing physical).
+        check_strokes(&self.hydraulics, arm, &[q0[0], q0[1], q0[2]], 0.0)?;
+        for k in 0..=self.control_steps() {
+            let t = k as f64 * ts;
+            let qd = self.trajectory.reference(t).qd;
+            check_strokes(&self.hydraulics, arm, &[qd[0], qd[1], qd[2]], t)?;
+        }
         Ok(())
     }
 }
@@ -134,5 +169,38 @@ mod tests {
             e.starts_with("hydraulics.cylinder.swing.geometry = moment arm"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn a_reference_past_a_rod_end_stop_is_rejected() {
+        let arm = ArmModel::default_arm();
+        let s = Scenario::default();
+        // The stick rod's largest extension along the default reference (and at q0).
+        let g = s.hydraulics.cylinders[2].geometry;
+        let ts = s.control_period();
+        let longest = (0..=s.control_steps())
+            .map(|k| g.extension(s.trajectory.reference(k as f64 * ts).qd[2]))
+            .chain([g.extension(s.initial_q()[2])])
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert!(
+            longest > 0.0 && longest < g.stroke,
+            "{longest} of {}",
+            g.stroke
+        );
+        // A stroke just short of it: same triangle, the end stop now inside the reference.
+        let mut short = s.clone();
+        short.hydraulics.cylinders[2].geometry.stroke = 0.99 * longest;
+        short.hydraulics.validate().unwrap();
+        let e = short.check_reach(&arm).unwrap_err().to_string();
+        assert!(
+            e.starts_with("hydraulics.cylinder.stick.geometry = rod extension")
+                && e.contains(&short.hydraulics.cylinders[2].geometry.stroke.to_string()),
+            "{e}"
+        );
+        // A stroke just long enough passes.
+        let mut enough = s.clone();
+        enough.hydraulics.cylinders[2].geometry.stroke = 1.001 * longest;
+        enough.hydraulics.validate().unwrap();
+        enough.check_reach(&arm).unwrap();
     }
 }

@@ -148,10 +148,7 @@ pub const NAMES_OTHER: &[(&str, &str, &str)] = &[
     ("trajectory.*.*", "-1 0", "trajectory = qd["),
     ("trajectory.*.*.*", "-1 0", "trajectory = qd["),
     ("disturbance.seed", "nan inf -inf -1", "disturbance"),
-    ("*.cylinder.*.geometry.*", "-1 0", ".geometry = moment arm"),
-    (
-        "*.*.cylinder.*.geometry.*",
-        "-1 0",
-        ".geometry = moment arm",
-    ),
+    // The moment-arm and stroke checks along the run name the geometry table as a whole.
+    ("*.cylinder.*.geometry.*", "-1 0", ".geometry = "),
+    ("*.*.cylinder.*.geometry.*", "-1 0", ".geometry = "),
 ];
