@@ -1,5 +1,6 @@
 """`Result.write_mcap` and `diarc.read_mcap`: a run written and read back is the same result
-(every array bit for bit, summary, outcome, scenario); a log of `diarc run` reads back as the
+(every array bit for bit, summary bar the wall-clock entries, which a log writes as 0 so that
+it is reproducible byte for byte, outcome, scenario); a log of `diarc run` reads back as the
 `diarc.run` of the same scenario; a missing or damaged file is an error.
 
 The binary is `$DIARC_BIN` if set, else the one `cargo build --bin diarc` produces."""
@@ -51,11 +52,13 @@ def test_write_then_read_is_the_same_result(tmp_path):
     assert r.write_mcap(path) is None
     r2 = diarc.read_mcap(path)
     assert isinstance(r2, diarc.Result)
-    assert_same(r, r2)
+    assert_same(r, r2, same_run=False)
+    assert r2.summary["wall_time"] == 0.0 and r.summary["wall_time"] > 0.0
     assert not r2.t.flags.writeable
-    # A read result can be written again, to an identical result.
+    # A read result can be written again, to an identical result and an identical file.
     r2.write_mcap(str(tmp_path / "again.mcap"))
-    assert_same(r, diarc.read_mcap(str(tmp_path / "again.mcap")))
+    assert_same(r2, diarc.read_mcap(str(tmp_path / "again.mcap")))
+    assert (tmp_path / "again.mcap").read_bytes() == path.read_bytes()
 
 
 def test_a_diverged_run_round_trips(tmp_path):
@@ -63,7 +66,7 @@ def test_a_diverged_run_round_trips(tmp_path):
     assert r.outcome == "diverged"
     r.write_mcap(tmp_path / "d.mcap")
     r2 = diarc.read_mcap(tmp_path / "d.mcap")
-    assert_same(r, r2)
+    assert_same(r, r2, same_run=False)
     with pytest.raises(diarc.SimulationError):
         r2.raise_for_outcome()
 

@@ -183,7 +183,10 @@ impl LogFile {
     }
 
     /// Write the `outcome` metadata (status, message, metrics as JSON) and finish the file
-    /// (summary, indexes, footer). Idempotent.
+    /// (summary, indexes, footer). Idempotent. The metrics go in without their wall-clock
+    /// figures (`wall_time` and `real_time_factor` written as 0), so the same scenario and seed
+    /// write the same bytes on every run, from the CLI or from Python; the summary JSON and
+    /// the printed table keep the wall time.
     pub(super) fn finish(&mut self, outcome: Option<(&Outcome, &Metrics)>) -> Result<(), SimError> {
         let path = self.sink.path.clone();
         let Some(mut writer) = self.sink.writer.take() else {
@@ -202,7 +205,8 @@ impl LogFile {
                     ("outcome".to_string(), status.to_string()),
                     (
                         "metrics".to_string(),
-                        serde_json::to_string(metrics).expect("metrics serialise"),
+                        serde_json::to_string(&without_wall_clock(metrics))
+                            .expect("metrics serialise"),
                     ),
                 ]),
             };
@@ -256,6 +260,16 @@ impl Sink {
 }
 
 /// The attachment name of the arm's URDF: its file name, or `default_arm.urdf`.
+/// `metrics` with the figures that depend on the machine rather than the run (`wall_time`,
+/// `real_time_factor`) set to 0.
+fn without_wall_clock(metrics: &Metrics) -> Metrics {
+    Metrics {
+        wall_time: 0.0,
+        real_time_factor: 0.0,
+        ..metrics.clone()
+    }
+}
+
 fn urdf_name(urdf: &str) -> String {
     if urdf == "default" {
         return "default_arm.urdf".to_string();
