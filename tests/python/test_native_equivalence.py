@@ -1,6 +1,6 @@
 """`diarc.run` gives the same numbers as native Rust for the same scenario, bit for bit.
 
-The CLI has no `run` subcommand yet, so the native side is `crates/diarc-py/examples/run_native.rs`,
+The CLI's `run` writes its summary through the same code, but this compares against the
 which makes the library calls the CLI makes (built-in scenario -> `Simulation::new` ->
 `run_scenario` -> summary JSON). serde_json writes the shortest round-trip form of each float, so
 comparing the parsed documents compares the bits. Wall-clock fields are left out."""

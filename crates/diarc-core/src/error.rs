@@ -35,7 +35,7 @@ pub enum ModelError {
         max: f64,
     },
     /// A number that must be finite is NaN or infinite.
-    #[error("{field} = {value} is not finite")]
+    #[error("{field} = {value} is not finite: expected a finite number")]
     NotFinite {
         /// Dotted path of the field.
         field: String,

@@ -1,7 +1,8 @@
 //! The bad-input table: every numeric field of a scenario, found by walking the serialised
 //! trees of scenarios that together hold every section and every `kind`, is set to NaN, +-inf,
-//! -1 and 0 with `--set`. Each value is either rejected with an error that names the field, or
-//! accepted because [`ACCEPTED`] says that field takes it (and why). Nothing panics.
+//! -1 and 0 with `--set`. Each value is either rejected with an error that names the field
+//! (and, where it names that field itself, shows the value and what is allowed), or accepted
+//! because [`ACCEPTED`] says that field takes it (and why). Nothing panics.
 
 use std::collections::BTreeSet;
 use std::panic::{AssertUnwindSafe, catch_unwind};
@@ -132,6 +133,20 @@ fn fields() -> Vec<(Scenario, String)> {
     out
 }
 
+/// Whether the error `e` for the `--set` text `value` shows the value (as Rust prints it:
+/// `NaN`, `inf`, `-inf`, `-1`, `0`) and what is allowed (`allowed ...` / `expected ...`).
+fn says_value_and_allowed(e: &str, value: &str) -> bool {
+    let shown = match value {
+        "nan" => "NaN",
+        other => other,
+    };
+    // The value as a token: not the `0` of `0.35` or the `1` of `-1.4`.
+    let token = e
+        .split(|c: char| c.is_whitespace() || ",;:()[]=`".contains(c))
+        .any(|w| w == shown || w.trim_end_matches('.') == shown);
+    token && (e.contains("allowed") || e.contains("expected"))
+}
+
 /// What a bad value did: `Ok(())` accepted (scenario and simulation built), `Err(message)`.
 fn outcome(base: &Scenario, path: &str, value: &str) -> Result<(), String> {
     let mut s = base.clone();
@@ -163,7 +178,7 @@ fn every_numeric_field_rejects_bad_values_by_name_or_is_documented() {
         );
     }
     let mut failures = Vec::new();
-    let (mut rejected, mut accepted) = (0, 0);
+    let (mut rejected, mut accepted, mut with_value) = (0, 0, 0);
     for (base, path) in &fields {
         for value in BAD {
             match outcome(base, path, value) {
@@ -173,17 +188,27 @@ fn every_numeric_field_rejects_bad_values_by_name_or_is_documented() {
                 },
                 Err(e) => {
                     rejected += 1;
-                    let named = normalised(&e).contains(path.as_str())
+                    let direct = normalised(&e).contains(path.as_str());
+                    let named = direct
                         || listed(NAMES_OTHER, path, value).is_some_and(|other| e.contains(other));
                     if !named {
                         failures.push(format!("--set {path}={value}: error does not name it: {e}"));
+                    } else if direct {
+                        with_value += 1;
+                    }
+                    if direct && !says_value_and_allowed(&e, value) {
+                        failures.push(format!(
+                            "--set {path}={value}: error names the field but not the value and \
+                             what is allowed: {e}"
+                        ));
                     }
                 }
             }
         }
     }
     eprintln!(
-        "{} numeric fields x {} values: {rejected} rejected by name, {accepted} accepted as documented",
+        "{} numeric fields x {} values: {rejected} rejected by name ({with_value} naming the field \
+         itself, with the value and what is allowed), {accepted} accepted as documented",
         fields.len(),
         BAD.len()
     );
