@@ -2,6 +2,8 @@
 //! per joint (mrad), valve input `u` per joint (V), and each estimate `theta^` against its
 //! true value (payload mass in kg, the three disturbance torques in N m), from the record.
 
+mod decimate;
+
 use plotters::prelude::*;
 
 use crate::outcome::RunResult;
@@ -10,7 +12,7 @@ use crate::scenario::Scenario;
 
 /// Width and height of the report (px).
 pub const SIZE: (u32, u32) = (1200, 1260);
-/// At most this many points per curve (the record is thinned by an even stride).
+/// At most this many points per curve (min/max decimation keeps every spike).
 pub const MAX_POINTS: usize = 2500;
 
 const JOINT_COLOURS: [RGBColor; 3] = [
@@ -29,18 +31,6 @@ type DrawResult<T> = Result<T, Box<dyn std::error::Error>>;
 
 /// A curve: legend label, colour and `(t, value)` points.
 type Series = (String, RGBColor, Vec<(f64, f64)>);
-
-/// Every `stride`-th sample and the last, so a curve has at most [`MAX_POINTS`] points.
-fn thinned(samples: &[Sample]) -> Vec<&Sample> {
-    let stride = samples.len().div_ceil(MAX_POINTS).max(1);
-    let mut out: Vec<&Sample> = samples.iter().step_by(stride).collect();
-    if let Some(last) = samples.last()
-        && !std::ptr::eq(*out.last().unwrap_or(&last), last)
-    {
-        out.push(last);
-    }
-    out
-}
 
 /// Finite range of the values, widened a little (and made non-empty).
 fn range(values: impl Iterator<Item = f64>) -> std::ops::Range<f64> {
@@ -84,9 +74,11 @@ where
         .draw()?;
     for (label, colour, points) in series {
         let style = ShapeStyle::from(colour).stroke_width(1);
-        let finite = points.iter().copied().filter(|p| p.1.is_finite());
         chart
-            .draw_series(LineSeries::new(finite, style))?
+            .draw_series(LineSeries::new(
+                decimate::min_max(points, MAX_POINTS),
+                style,
+            ))?
             .label(label.as_str())
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], style));
     }
@@ -123,7 +115,7 @@ where
         scenario.name, scenario.controller.kind, result.outcome
     );
     let root = root.titled(&title, ("sans-serif", 22))?;
-    let samples = thinned(result.record.samples());
+    let samples = result.record.samples();
     let t_end = samples.last().map_or(scenario.duration, |s| s.t);
     let names = &result.metrics.joint_names;
     let per_joint = |f: &dyn Fn(&Sample) -> f64, i: usize| -> Vec<(f64, f64)> {
