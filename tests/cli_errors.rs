@@ -116,3 +116,65 @@ fn a_valid_file_validates() {
         out.stdout
     );
 }
+
+/// A command-line mistake caught by clap: one line, no usage dump, nothing on stdout.
+fn assert_clap_error(args: &[&str], needles: &[&str]) {
+    let (_d, out) = diarc(args);
+    assert_bad_input(&out, needles);
+    assert!(out.stdout.is_empty(), "{args:?}: stdout {:?}", out.stdout);
+    assert!(
+        !out.stderr.contains('\u{1b}'),
+        "{args:?}: ANSI colours in {:?}",
+        out.stderr
+    );
+    assert!(!out.stderr.contains("Usage:") || needles.contains(&"Usage:"));
+}
+
+#[test]
+fn an_unknown_subcommand_is_one_line() {
+    assert_clap_error(&["frobnicate"], &["frobnicate", "subcommand"]);
+    assert_clap_error(&["scenario", "frob"], &["frob"]);
+}
+
+#[test]
+fn an_unknown_flag_is_one_line() {
+    assert_clap_error(&["run", "--frobnicate"], &["--frobnicate"]);
+    assert_clap_error(&["inspect", "--frob", "x.mcap"], &["--frob"]);
+}
+
+#[test]
+fn a_flag_without_its_value_is_one_line() {
+    assert_clap_error(&["run", "--scenario"], &["--scenario", "value"]);
+    assert_clap_error(&["run", "--set"], &["--set"]);
+    assert_clap_error(&["inspect"], &["<FILE>", "required"]);
+}
+
+#[test]
+fn conflicting_flags_are_one_line() {
+    assert_clap_error(
+        &["run", "--out", "x.mcap", "--no-log"],
+        &["--out", "--no-log"],
+    );
+}
+
+#[test]
+fn a_missing_subcommand_names_the_usage() {
+    assert_clap_error(&["scenario"], &["subcommand", "Usage:", "diarc scenario"]);
+}
+
+#[test]
+fn help_and_version_still_print_on_stdout_and_exit_0() {
+    for args in [&["--help"][..], &["run", "--help"], &["--version"]] {
+        let (_d, out) = diarc(args);
+        assert_eq!(out.code, 0, "{args:?}: {}", out.stderr);
+        assert!(out.stderr.is_empty(), "{args:?}: {}", out.stderr);
+        assert!(out.stdout.lines().count() >= 1, "{args:?}");
+    }
+    let (_d, out) = diarc(&["run", "--help"]);
+    assert!(out.stdout.contains("--no-log") && out.stdout.contains("Usage:"));
+    let (_d, out) = diarc(&["--version"]);
+    assert_eq!(
+        out.stdout.trim(),
+        format!("diarc {}", env!("CARGO_PKG_VERSION"))
+    );
+}

@@ -2,8 +2,9 @@
 //! runs the command and returns the process exit code.
 //!
 //! Exit codes: 0 success; 1 the run diverged or a log write failed mid-run (the log is still
-//! finished); 2 bad input (unknown scenario, malformed file, unknown key, value out of range,
-//! unwritable output), reported as one line on stderr; 130 interrupted by Ctrl-C (log finished).
+//! finished); 2 bad input (unknown subcommand or flag, a flag without its value, conflicting
+//! flags, unknown scenario, malformed file, unknown key, value out of range, unwritable output),
+//! reported as one line `diarc: error: ...` on stderr; `--help` and `--version` exit 0; 130 interrupted by Ctrl-C (log finished).
 
 pub mod args;
 mod inspect;
@@ -56,9 +57,14 @@ impl From<SimError> for CliError {
 pub fn main(args: impl IntoIterator<Item = OsString>) -> u8 {
     let cli = match Cli::try_parse_from(args) {
         Ok(cli) => cli,
-        Err(e) => {
+        Err(e) if !e.use_stderr() => {
+            // --help, --version: clap's text on stdout, exit 0.
             let _ = e.print();
-            return if e.use_stderr() { EXIT_BAD_INPUT } else { 0 };
+            return 0;
+        }
+        Err(e) => {
+            eprintln!("diarc: error: {}", clap_message(&e));
+            return EXIT_BAD_INPUT;
         }
     };
     match execute(cli) {
@@ -68,6 +74,26 @@ pub fn main(args: impl IntoIterator<Item = OsString>) -> u8 {
             e.code
         }
     }
+}
+
+/// A clap error on one line: its first paragraph without the `error: ` prefix (clap's plain
+/// rendering has no ANSI colours), e.g. `unexpected argument '--frob' found`, or `the following
+/// required arguments were not provided: <FILE>`. A command given without its subcommand
+/// (clap would print the help) names the usage instead.
+fn clap_message(e: &clap::Error) -> String {
+    use clap::error::ErrorKind;
+    let text = e.render().to_string();
+    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+        let usage = text.lines().find(|l| l.starts_with("Usage:")).unwrap_or("");
+        return one_line(&format!("a subcommand is required; {usage}"));
+    }
+    let paragraph: Vec<&str> = text
+        .lines()
+        .skip_while(|l| l.trim().is_empty())
+        .take_while(|l| !l.trim().is_empty())
+        .collect();
+    let message = paragraph.join(" ");
+    one_line(message.strip_prefix("error:").unwrap_or(&message))
 }
 
 /// Collapse a message onto one line.
