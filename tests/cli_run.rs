@@ -129,16 +129,108 @@ fn a_diverged_run_exits_1_and_leaves_a_complete_log() {
 }
 
 #[test]
-fn scenario_list_and_print_show_the_embedded_files() {
+fn scenario_print_gives_a_complete_commented_file_for_every_built_in() {
     let (_d, out) = diarc(&["scenario", "list"]);
     assert_eq!(out.code, 0);
+    let default_file = Scenario::builtin_toml("paper-constant").unwrap();
+    let default_comments = default_file.lines().filter(|l| l.contains('#')).count();
     for name in Scenario::builtin_names() {
         assert!(out.stdout.contains(name), "{}", out.stdout);
-        let (_d, printed) = diarc(&["scenario", "print", name]);
-        assert_eq!(printed.code, 0);
-        assert_eq!(printed.stdout, Scenario::builtin_toml(name).unwrap());
-        assert!(printed.stdout.contains('#'), "commented");
+        let (dir, printed) = diarc(&["scenario", "print", name]);
+        assert_eq!(printed.code, 0, "{name}: {}", printed.stderr);
+        let text = &printed.stdout;
+        // Round trip: the printed file is the built-in scenario.
+        let builtin = Scenario::builtin(name).unwrap();
+        assert_eq!(Scenario::from_toml_str(text).unwrap(), builtin, "{name}");
+        // Complete: read on its own (no defaults merged in) it holds every key of the scenario.
+        let written: toml::Table = toml::from_str(text).unwrap();
+        let full: toml::Table = toml::from_str(&builtin.to_toml_string()).unwrap();
+        assert_eq!(written, full, "{name}: not every key is written");
+        // Commented like the default file, and marked where it differs from it.
+        let comments = text.lines().filter(|l| l.contains('#')).count();
+        assert!(
+            comments >= default_comments,
+            "{name}: {comments} comment lines"
+        );
+        if name != "paper-constant" {
+            assert!(
+                text.contains(&format!("# [{name}; paper-constant: ")),
+                "{name}"
+            );
+        }
+        // And `diarc validate` accepts it.
+        std::fs::write(dir.path().join("printed.toml"), text).unwrap();
+        let v = diarc_in(dir.path(), &["validate", "printed.toml"]);
+        assert_eq!(v.code, 0, "{name}: {}", v.stderr);
+        assert!(v.stdout.contains(&format!("`{name}`")), "{}", v.stdout);
     }
+}
+
+#[test]
+fn inspect_scenario_dumps_a_toml_that_reproduces_the_run() {
+    let summary = |dir: &std::path::Path, file: &str| -> serde_json::Value {
+        let mut s: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(dir.join(file)).unwrap()).unwrap();
+        // The wall clock and the log's file name differ between two runs.
+        for key in ["wall_time", "real_time_factor"] {
+            s["metrics"].as_object_mut().unwrap().remove(key).unwrap();
+        }
+        s.as_object_mut().unwrap().remove("log").unwrap();
+        s
+    };
+    let (dir, out) = diarc(&[
+        "run",
+        "-q",
+        "-s",
+        "paper-gaussian",
+        "--set",
+        "duration=0.8",
+        "--set",
+        "disturbance.seed=7",
+        "--out",
+        "a.mcap",
+        "--summary",
+        "a.json",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let dumped = diarc_in(dir.path(), &["inspect", "--scenario", "a.mcap"]);
+    assert_eq!(dumped.code, 0, "{}", dumped.stderr);
+    assert!(dumped.stdout.contains("seed = 7"), "{}", dumped.stdout);
+    std::fs::write(dir.path().join("again.toml"), &dumped.stdout).unwrap();
+    let again = diarc_in(
+        dir.path(),
+        &[
+            "run",
+            "-q",
+            "-s",
+            "again.toml",
+            "--out",
+            "b.mcap",
+            "--summary",
+            "b.json",
+        ],
+    );
+    assert_eq!(again.code, 0, "{}", again.stderr);
+    let (a, b) = (summary(dir.path(), "a.json"), summary(dir.path(), "b.json"));
+    assert_eq!(a["metrics"]["control_steps"], 801);
+    assert_eq!(a, b);
+    // The seed matters: another one gives other metrics (so the comparison can fail).
+    let other = diarc_in(
+        dir.path(),
+        &[
+            "run",
+            "-q",
+            "-s",
+            "again.toml",
+            "--set",
+            "disturbance.seed=8",
+            "--no-log",
+            "--summary",
+            "c.json",
+        ],
+    );
+    assert_eq!(other.code, 0, "{}", other.stderr);
+    assert_ne!(summary(dir.path(), "c.json")["metrics"], a["metrics"]);
 }
 
 #[test]

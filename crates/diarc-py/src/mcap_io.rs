@@ -6,7 +6,8 @@
 //! `/controller/internals` and `/estimator` (JSON numbers in shortest round-trip form, parsed
 //! exactly), the scenario from the `scenario` metadata (TOML) and the outcome and metrics from
 //! the `outcome` metadata. JSON has no NaN or infinity: a non-finite logged value reads back as
-//! NaN. A log without the `outcome` metadata (a killed run) is rejected.
+//! NaN. An unfinished log (a killed run: no footer, no `outcome` metadata) is rejected, or with
+//! `partial=True` read up to its last complete record (see [`diarc_sim::log::prefix`]).
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -14,6 +15,7 @@ use std::path::{Path, PathBuf};
 use diarc_core::control::ControlDiagnostics;
 use diarc_core::{JointVector, ParamVector};
 use diarc_sim::log::McapLogger;
+use diarc_sim::log::prefix::complete_prefix;
 use diarc_sim::{Metrics, Outcome, Record, RunObserver, Sample, Scenario, SimError};
 use mcap::read::{ChunkFlattener, Options};
 use mcap::records::Record as McapRecord;
@@ -76,8 +78,13 @@ enum ReadError {
 
 /// Read a diarc MCAP log (see `_diarc.pyi`).
 #[pyfunction]
-pub(crate) fn read_mcap<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'py, PyAny>> {
-    match py.detach(|| read(&path)) {
+#[pyo3(signature = (path, *, partial = false))]
+pub(crate) fn read_mcap<'py>(
+    py: Python<'py>,
+    path: PathBuf,
+    partial: bool,
+) -> PyResult<Bound<'py, PyAny>> {
+    match py.detach(|| read(&path, partial)) {
         Ok(finished) => to_result(py, finished),
         Err(ReadError::NotFound(m)) => Err(PyFileNotFoundError::new_err(m)),
         Err(ReadError::Io(m)) => Err(PyOSError::new_err(m)),
@@ -90,7 +97,7 @@ pub(crate) fn read_mcap<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Bound<'
 
 const DATA_TOPICS: [&str; 3] = ["/arm/state", "/controller/internals", "/estimator"];
 
-fn read(path: &Path) -> Result<Finished, ReadError> {
+fn read(path: &Path, partial: bool) -> Result<Finished, ReadError> {
     let bytes = std::fs::read(path).map_err(|e| {
         let m = format!("{}: {e}", path.display());
         if e.kind() == std::io::ErrorKind::NotFound {
@@ -99,11 +106,22 @@ fn read(path: &Path) -> Result<Finished, ReadError> {
             ReadError::Io(m)
         }
     })?;
-    parse(&bytes).map_err(ReadError::Invalid)
+    parse(&bytes, partial).map_err(ReadError::Invalid)
 }
 
-fn parse(bytes: &[u8]) -> Result<Finished, String> {
-    let records = ChunkFlattener::new_with_options(bytes, Options::ValidateChunkCrcs.into())
+fn parse(bytes: &[u8], partial: bool) -> Result<Finished, String> {
+    let prefix = complete_prefix(bytes)?;
+    if !prefix.finished && !partial {
+        return Err(
+            "the file is unfinished (no footer; a killed run?): read it with partial=True"
+                .to_string(),
+        );
+    }
+    let mut options = Options::ValidateChunkCrcs.into();
+    if !prefix.finished {
+        options |= Options::IgnoreEndMagic;
+    }
+    let records = ChunkFlattener::new_with_options(&bytes[..prefix.end], options)
         .map_err(|e| e.to_string())?;
     let mut topics: BTreeMap<u16, usize> = BTreeMap::new();
     let mut messages: [Vec<Value>; 3] = Default::default();
@@ -128,8 +146,9 @@ fn parse(bytes: &[u8]) -> Result<Finished, String> {
             _ => {}
         }
     }
-    // The file must be complete (footer, summary): a truncated log is an error.
-    mcap::Summary::read(bytes).map_err(|e| e.to_string())?;
+    if prefix.finished {
+        mcap::Summary::read(bytes).map_err(|e| e.to_string())?;
+    }
     let meta = |record: &str, key: &str| -> Result<&String, String> {
         metadata
             .get(record)
@@ -138,11 +157,59 @@ fn parse(bytes: &[u8]) -> Result<Finished, String> {
     };
     let scenario = Scenario::from_toml_str(meta("scenario", "toml")?)
         .map_err(|e| format!("embedded scenario: {e}"))?;
+    let [arm, internals, estimator] = &messages;
+    let record = samples(arm, internals, estimator)?;
+    if !prefix.finished {
+        let ignored = prefix.ignored(bytes.len());
+        return unfinished(scenario, record, ignored);
+    }
     let outcome_json = meta("outcome", "outcome")?;
     let outcome = parse_outcome(outcome_json)?;
     let summary = meta("outcome", "metrics")?.clone();
     let metrics = serde_json::from_str::<Metrics>(&summary).ok();
-    let [arm, internals, estimator] = &messages;
+    Ok(Finished::from_parts(
+        scenario,
+        record,
+        outcome,
+        metrics,
+        summary,
+        outcome_json.clone(),
+    ))
+}
+
+/// The result of an unfinished log: its samples; the outcome `aborted` at the last recovered
+/// sample (s) with the reason; a summary without metrics (never written): `scenario`,
+/// `joint_names`, `truncated`, `ignored_bytes` and `samples`.
+fn unfinished(scenario: Scenario, record: Record, ignored: usize) -> Result<Finished, String> {
+    let arm = scenario
+        .load_arm()
+        .map_err(|e| format!("embedded scenario: {e}"))?;
+    let outcome = Outcome::Aborted {
+        time: record.last().map_or(0.0, |s| s.t),
+        reason: format!(
+            "the log is unfinished (no footer): {ignored} bytes after the last complete record ignored"
+        ),
+    };
+    let summary = serde_json::json!({
+        "scenario": scenario.name,
+        "joint_names": arm.joint_names(),
+        "truncated": true,
+        "ignored_bytes": ignored,
+        "samples": record.len(),
+    });
+    let outcome_json = serde_json::to_string(&outcome).expect("outcomes serialise");
+    Ok(Finished::from_parts(
+        scenario,
+        record,
+        outcome,
+        None,
+        summary.to_string(),
+        outcome_json,
+    ))
+}
+
+/// The samples from the three data channels' messages (equal counts).
+fn samples(arm: &[Value], internals: &[Value], estimator: &[Value]) -> Result<Record, String> {
     if arm.len() != internals.len() || arm.len() != estimator.len() {
         return Err(format!(
             "{} /arm/state, {} /controller/internals and {} /estimator messages",
@@ -155,14 +222,7 @@ fn parse(bytes: &[u8]) -> Result<Finished, String> {
     for (k, ((a, c), e)) in arm.iter().zip(internals).zip(estimator).enumerate() {
         record.push(sample(a, c, e).map_err(|m| format!("sample {k}: {m}"))?);
     }
-    Ok(Finished::from_parts(
-        scenario,
-        record,
-        outcome,
-        metrics,
-        summary,
-        outcome_json.clone(),
-    ))
+    Ok(record)
 }
 
 /// A number (JSON `null`, written for NaN or infinity, reads as NaN).

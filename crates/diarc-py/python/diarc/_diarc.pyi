@@ -407,7 +407,7 @@ def run(
         state does not exist (e.g. a holding pressure beyond the supply).
     """
 
-def read_mcap(path: str | os.PathLike[str]) -> Result:
+def read_mcap(path: str | os.PathLike[str], *, partial: bool = False) -> Result:
     """Read an MCAP log written by ``diarc run --out`` or :meth:`Result.write_mcap`.
 
     The samples come from the ``/arm/state``, ``/controller/internals`` and ``/estimator``
@@ -415,12 +415,26 @@ def read_mcap(path: str | os.PathLike[str]) -> Result:
     outcome and ``summary`` from the ``outcome`` metadata. Every field of :class:`Result` is in
     the log; a value logged as JSON ``null`` (NaN or infinity) reads back as NaN.
 
+    Parameters
+    ----------
+    path
+        The log.
+    partial
+        Also read an unfinished log (a process killed hard: no footer, no outcome): the samples
+        of its complete chunks, everything up to the last flush (at most 0.5 s of simulated time
+        plus 256 queued samples are lost). The result's ``outcome`` is then ``"aborted"`` at the
+        last recovered sample (s), its ``summary`` holds no metrics (they were never written),
+        only ``scenario``, ``joint_names``, ``truncated`` (True), ``ignored_bytes`` (bytes after
+        the last complete record) and ``samples``; it cannot be :meth:`Result.write_mcap`-ed.
+        A finished log reads the same either way.
+
     Raises
     ------
     FileNotFoundError
         If ``path`` does not exist.
     DiarcError
-        If the file is not a complete, valid diarc log (bad CRC, truncated, missing metadata).
+        If the file is not a valid diarc log (bad CRC, missing metadata), or is unfinished and
+        ``partial`` is False.
     """
 
 @final

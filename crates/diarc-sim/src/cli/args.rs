@@ -32,6 +32,13 @@ pub enum Command {
     Inspect {
         /// The log.
         file: PathBuf,
+        /// Also read an unfinished log (a killed run): its complete chunks, reported as
+        /// truncated with the bytes ignored after the last complete record.
+        #[arg(long)]
+        partial: bool,
+        /// Print the embedded scenario as TOML instead (`diarc run -s` it to reproduce the run).
+        #[arg(long)]
+        scenario: bool,
     },
 }
 

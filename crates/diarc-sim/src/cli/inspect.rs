@@ -1,13 +1,33 @@
-//! `diarc inspect FILE`: what a log holds, read with chunk CRC validation.
+//! `diarc inspect FILE`: what a log holds, read with chunk CRC validation; `--partial` also
+//! reads an unfinished log (a killed run), `--scenario` prints the embedded scenario TOML.
 
 use std::path::Path;
 
 use super::CliError;
+use crate::error::SimError;
+use crate::log::prefix::complete_prefix;
 use crate::log::read::LogInfo;
 
-/// Print the channels, counts, duration, embedded scenario, outcome and attachments.
-pub fn inspect(path: &Path) -> Result<u8, CliError> {
-    let info = LogInfo::read(path)?;
+/// Print the channels, counts, duration, embedded scenario, outcome and attachments; with
+/// `partial` an unfinished file is read up to its last complete record; with `scenario` only
+/// the embedded scenario's TOML is printed.
+pub fn inspect(path: &Path, partial: bool, scenario: bool) -> Result<u8, CliError> {
+    let info = if partial {
+        LogInfo::read_partial(path)?
+    } else {
+        LogInfo::read(path).map_err(|e| with_partial_hint(path, e))?
+    };
+    if scenario {
+        let toml = info
+            .metadata
+            .get("scenario")
+            .and_then(|m| m.get("toml"))
+            .ok_or_else(|| {
+                CliError::bad_input(format!("{}: no embedded scenario", path.display()))
+            })?;
+        print!("{toml}");
+        return Ok(0);
+    }
     println!("{}: MCAP written by {}", path.display(), info.library);
     if let Some(name) = info.scenario_name() {
         println!("scenario: {name}");
@@ -38,6 +58,12 @@ pub fn inspect(path: &Path) -> Result<u8, CliError> {
             c.topic, c.messages, c.schema, c.encoding
         );
     }
+    if info.truncated {
+        println!(
+            "truncated: no footer, {} bytes after the last complete record ignored",
+            info.ignored_bytes
+        );
+    }
     match info.metadata.get("outcome") {
         Some(o) => println!(
             "outcome: {}",
@@ -51,4 +77,19 @@ pub fn inspect(path: &Path) -> Result<u8, CliError> {
         println!("attachment: {name} ({media}, {size} bytes)");
     }
     Ok(0)
+}
+
+/// A read error of an unfinished MCAP file, pointing at `--partial`.
+fn with_partial_hint(path: &Path, e: SimError) -> CliError {
+    let unfinished = std::fs::read(path)
+        .ok()
+        .and_then(|bytes| complete_prefix(&bytes).ok())
+        .is_some_and(|p| !p.finished);
+    if unfinished {
+        CliError::bad_input(format!(
+            "{e} (the file is unfinished, e.g. a killed run: `diarc inspect --partial` reads its complete chunks)"
+        ))
+    } else {
+        CliError::bad_input(e)
+    }
 }

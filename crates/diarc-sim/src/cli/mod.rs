@@ -122,7 +122,7 @@ pub fn execute(cli: Cli) -> Result<u8, CliError> {
             Ok(0)
         }
         Some(Command::Scenario(ScenarioCommand::Print { name })) => {
-            print!("{}", Scenario::builtin_toml(&name)?);
+            print!("{}", Scenario::builtin_commented_toml(&name)?);
             Ok(0)
         }
         Some(Command::Validate { file }) => {
@@ -141,7 +141,11 @@ pub fn execute(cli: Cli) -> Result<u8, CliError> {
             );
             Ok(0)
         }
-        Some(Command::Inspect { file }) => inspect::inspect(&file),
+        Some(Command::Inspect {
+            file,
+            partial,
+            scenario,
+        }) => inspect::inspect(&file, partial, scenario),
     }
 }
 

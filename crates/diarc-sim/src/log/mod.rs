@@ -15,14 +15,16 @@
 //! [`FLUSH_EVERY_MESSAGES`] messages or every [`FLUSH_EVERY_SIM_SECONDS`] of simulated time,
 //! whichever comes first, so a killed process loses at most the messages since the last flush
 //! (at most 0.5 s of simulated time, at most 2,500 messages) plus the samples still queued for
-//! the writer (at most [`QUEUE_SAMPLES`]). Such a file has no summary or end magic; a streaming
-//! reader that tolerates a missing end (Rust `mcap::read::Options::IgnoreEndMagic`) reads
+//! the writer (at most [`QUEUE_SAMPLES`]). Such a file has no summary or end magic;
+//! [`read::LogInfo::read_partial`] (`diarc inspect --partial`, Python
+//! `diarc.read_mcap(path, partial=True)`) reads its complete records ([`prefix`]), i.e.
 //! everything up to the last flush. A run that diverges or is aborted is finished normally, and
 //! so is a logger dropped without [`McapLogger::close`] (the drop waits for the writer).
 
 mod file_sink;
 mod logger;
 mod messages;
+pub mod prefix;
 pub mod read;
 mod schemas;
 

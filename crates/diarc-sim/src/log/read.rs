@@ -1,6 +1,7 @@
 //! Reading a log back (for `diarc inspect` and tests): one pass over every record with chunk
 //! CRCs validated (attachment CRCs are always checked), collecting channels, message counts,
-//! times, metadata and attachment names.
+//! times, metadata and attachment names. An unfinished log (a killed run) can be read in
+//! `partial` mode: its complete records ([`complete_prefix`]), nothing after them.
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -8,6 +9,7 @@ use std::path::Path;
 use mcap::read::{ChunkFlattener, Options};
 use mcap::records::Record;
 
+use super::prefix::complete_prefix;
 use crate::error::SimError;
 
 /// One channel of a log.
@@ -36,47 +38,61 @@ pub struct LogInfo {
     pub metadata: BTreeMap<String, BTreeMap<String, String>>,
     /// Attachments: name, media type and size (bytes).
     pub attachments: Vec<(String, String, usize)>,
-    /// Chunks, from the summary's statistics (`None` for a file without a summary).
+    /// Chunks, from the summary's statistics (`None` for a finished file without one); for an
+    /// unfinished file read with `partial`, the complete chunks.
     pub chunks: Option<u32>,
-    /// Whether reading stopped at a damaged or incomplete record (only with `partial`).
+    /// Whether the file is unfinished (no footer and end magic; only read with `partial`).
     pub truncated: bool,
+    /// Bytes after the last complete record, left unread (0 for a finished file).
+    pub ignored_bytes: usize,
 }
 
 impl LogInfo {
     /// Read and check `path` (it must be a complete MCAP file: magic at both ends, valid CRCs).
     pub fn read(path: &Path) -> Result<Self, SimError> {
+        Self::read_with(path, false)
+    }
+
+    /// Read `path`, finished or not (see [`Self::from_bytes`] with `partial`).
+    pub fn read_partial(path: &Path) -> Result<Self, SimError> {
+        Self::read_with(path, true)
+    }
+
+    fn read_with(path: &Path, partial: bool) -> Result<Self, SimError> {
         let bytes = std::fs::read(path).map_err(|e| SimError::Io {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        Self::from_bytes(&bytes, false).map_err(|message| SimError::Io {
+        Self::from_bytes(&bytes, partial).map_err(|message| SimError::Io {
             path: path.display().to_string(),
             message: format!("not a valid MCAP file: {message}"),
         })
     }
 
-    /// Read an MCAP file held in memory; `partial` accepts a file without its end (as left by a
-    /// killed process), reading every complete chunk and stopping at the first incomplete or
-    /// damaged record ([`Self::truncated`]).
+    /// Read an MCAP file held in memory; `partial` also accepts a file without its end (as left
+    /// by a killed process): every complete record up to the first incomplete one is read (and
+    /// must be valid: a damaged chunk is still an error), [`Self::truncated`] is set and
+    /// [`Self::ignored_bytes`] counts the bytes left after it. A finished file reads the same
+    /// either way.
     pub fn from_bytes(bytes: &[u8], partial: bool) -> Result<Self, String> {
-        let mut options = Options::ValidateChunkCrcs.into();
-        if partial {
-            options |= Options::IgnoreEndMagic;
-        }
         let mut info = Self::default();
+        let mut options = Options::ValidateChunkCrcs.into();
+        let mut readable = bytes;
+        if partial {
+            let prefix = complete_prefix(bytes)?;
+            if !prefix.finished {
+                options |= Options::IgnoreEndMagic;
+                readable = &bytes[..prefix.end];
+                info.truncated = true;
+                info.ignored_bytes = prefix.ignored(bytes.len());
+                info.chunks = Some(prefix.chunks);
+            }
+        }
         let mut schemas = BTreeMap::new();
         let records =
-            ChunkFlattener::new_with_options(bytes, options).map_err(|e| e.to_string())?;
+            ChunkFlattener::new_with_options(readable, options).map_err(|e| e.to_string())?;
         for record in records {
-            let record = match record {
-                Ok(r) => r,
-                Err(_) if partial => {
-                    info.truncated = true;
-                    break;
-                }
-                Err(e) => return Err(e.to_string()),
-            };
-            match record {
+            match record.map_err(|e| e.to_string())? {
                 Record::Header(h) => info.library = h.library,
                 Record::Channel(c) => {
                     // A schema precedes the channels that use it (MCAP spec).
@@ -113,7 +129,7 @@ impl LogInfo {
                 _ => {}
             }
         }
-        if !partial {
+        if !info.truncated {
             let summary = mcap::Summary::read(bytes).map_err(|e| e.to_string())?;
             info.chunks = summary.and_then(|s| s.stats).map(|s| s.chunk_count);
         }

@@ -6,6 +6,7 @@
 //! so a file states only what it changes; unknown keys are rejected.
 
 mod builtin;
+mod commented;
 mod reach;
 mod sections;
 mod tree;
