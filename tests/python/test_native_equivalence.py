@@ -1,8 +1,8 @@
 """`diarc.run` gives the same numbers as native Rust for the same scenario, bit for bit.
 
-The CLI has no `run` subcommand yet, so the native side is `crates/diarc-py/examples/run_native.rs`,
-which makes the library calls the CLI makes (built-in scenario -> `Simulation::new` ->
-`run_scenario` -> summary JSON). serde_json writes the shortest round-trip form of each float, so
+The native side is `crates/diarc-py/examples/run_native.rs` (older than `diarc run --summary`,
+kept as the minimal native caller), which makes the library calls `diarc run` makes (built-in
+scenario -> `Simulation::new` -> `run_scenario` -> summary JSON). serde_json writes the shortest round-trip form of each float, so
 comparing the parsed documents compares the bits. Wall-clock fields are left out."""
 
 from __future__ import annotations
