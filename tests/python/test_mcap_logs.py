@@ -117,7 +117,13 @@ def test_the_log_says_how_to_reproduce_itself(diarc_bin, tmp_path):
     assert scenario["controller"]["gains"]["k1"] == [300.0, 400.0, 350.0]
     assert data["metadata"]["software"]["name"] == "diarc"
     assert data["metadata"]["outcome"]["status"] == "completed"
-    assert json.loads(data["metadata"]["outcome"]["metrics"]) == summary["metrics"]
+    # The log's metrics are the summary's, bar the wall clock (written as 0: reproducible bytes).
+    logged = json.loads(data["metadata"]["outcome"]["metrics"])
+    assert logged["wall_time"] == logged["real_time_factor"] == 0.0
+    wall = ("wall_time", "real_time_factor")
+    assert {k: v for k, v in logged.items() if k not in wall} == {
+        k: v for k, v in summary["metrics"].items() if k not in wall
+    }
     (urdf,) = data["attachments"]
     assert urdf.name.endswith(".urdf") and b"<robot" in urdf.data
 

@@ -94,5 +94,9 @@ def test_a_finished_log_reads_the_same_with_partial(tmp_path):
     r = diarc.run(duration=0.3)
     r.write_mcap(path)
     p = diarc.read_mcap(path, partial=True)
-    assert p.summary == r.summary and p.outcome == r.outcome
+    assert p.summary == diarc.read_mcap(path).summary and p.outcome == r.outcome
+    wall = ("wall_time", "real_time_factor")  # a log writes them as 0 (reproducible bytes)
+    assert {k: v for k, v in p.summary.items() if k not in wall} == {
+        k: v for k, v in r.summary.items() if k not in wall
+    }
     np.testing.assert_array_equal(p.z1, r.z1)

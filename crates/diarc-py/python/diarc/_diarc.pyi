@@ -413,7 +413,9 @@ def read_mcap(path: str | os.PathLike[str], *, partial: bool = False) -> Result:
     The samples come from the ``/arm/state``, ``/controller/internals`` and ``/estimator``
     channels (chunk CRCs validated), the scenario from the ``scenario`` metadata (TOML), the
     outcome and ``summary`` from the ``outcome`` metadata. Every field of :class:`Result` is in
-    the log; a value logged as JSON ``null`` (NaN or infinity) reads back as NaN.
+    the log; a value logged as JSON ``null`` (NaN or infinity) reads back as NaN. The log holds
+    no wall-clock figure (so a scenario and seed always write the same bytes): the summary's
+    ``wall_time`` and ``real_time_factor`` read back as 0.
 
     Parameters
     ----------
