@@ -4,7 +4,8 @@
      inertias (I = m l^2/12 about the centre of mass, perpendicular to the link; a small
      m r^2/2, r = 0.02 m, along the link so the inertia is positive definite) are our choice,
      see shared/design/default-model.md. Units: m, kg, kg m^2, rad. Joint ranges are the
-     cylinder-stroke ranges, trimmed by about 1 mm of stroke. -->
+     cylinder-stroke ranges, trimmed by about 1 mm of stroke. The <visual> elements only draw
+     the arm (a rod per link, a sphere for the payload) in URDF viewers; the dynamics ignore them. -->
 <robot name="diarc_backhoe">
   <link name="base"/>
   <joint name="swing" type="revolute">
@@ -15,6 +16,12 @@
     <limit lower="-0.785" upper="0.785" effort="5000" velocity="2.0"/>
   </joint>
   <link name="swing_link">
+    <!-- Drawing only (Foxglove's URDF layer, RViz): a 0.3683 m rod along the link. -->
+    <visual>
+      <origin xyz="0.18415 0 0" rpy="0 1.5707963 0"/>
+      <geometry><cylinder radius="0.03" length="0.3683"/></geometry>
+      <material name="swing_yellow"><color rgba="0.95 0.65 0.1 1"/></material>
+    </visual>
     <inertial>
       <origin xyz="0.18415 0 0" rpy="0 0 0"/>
       <mass value="22.98"/>
@@ -29,6 +36,12 @@
     <limit lower="-0.345" upper="1.043" effort="5000" velocity="2.0"/>
   </joint>
   <link name="boom_link">
+    <!-- Drawing only (Foxglove's URDF layer, RViz): a 0.9906 m rod along the link. -->
+    <visual>
+      <origin xyz="0.4953 0 0" rpy="0 1.5707963 0"/>
+      <geometry><cylinder radius="0.03" length="0.9906"/></geometry>
+      <material name="boom_yellow"><color rgba="0.95 0.65 0.1 1"/></material>
+    </visual>
     <inertial>
       <origin xyz="0.4953 0 0" rpy="0 0 0"/>
       <mass value="24.94"/>
@@ -43,6 +56,19 @@
     <limit lower="-2.614" upper="-0.702" effort="5000" velocity="2.0"/>
   </joint>
   <link name="stick_link">
+    <!-- Drawing only (Foxglove's URDF layer, RViz): a 0.8001 m rod along the link. -->
+    <visual>
+      <origin xyz="0.40005 0 0" rpy="0 1.5707963 0"/>
+      <geometry><cylinder radius="0.03" length="0.8001"/></geometry>
+      <material name="stick_grey"><color rgba="0.3 0.3 0.3 1"/></material>
+    </visual>
+    <!-- Drawing only: the payload's point mass at the stick tip (stick_tip stays empty: the
+         payload is the model's parameter mL, not a URDF mass). -->
+    <visual>
+      <origin xyz="0.8001 0 0" rpy="0 0 0"/>
+      <geometry><sphere radius="0.06"/></geometry>
+      <material name="payload_red"><color rgba="0.8 0.1 0.1 1"/></material>
+    </visual>
     <inertial>
       <origin xyz="0.40005 0 0" rpy="0 0 0"/>
       <mass value="19.68"/>

@@ -202,3 +202,57 @@ fn fixed_joints_between_revolute_joints_are_folded() {
     let q = Vector3::new(0.2, 0.5, -1.0);
     assert!((mass_matrix(&loaded, &q, 20.0) - mass_matrix(&arm, &q, 20.0)).norm() < 1e-9);
 }
+
+#[test]
+fn default_visuals_draw_each_link_from_its_joint_to_the_next() {
+    // The drawing-only <visual> rods of the default URDF must match the kinematics: a rod of
+    // length |next joint origin| centred half-way along the link's x axis, and the payload
+    // sphere at the payload frame's offset.
+    let robot = urdf_rs::read_from_string(DEFAULT_ARM_URDF).unwrap();
+    let arm = ArmModel::default_arm();
+    let next = [
+        robot
+            .joints
+            .iter()
+            .find(|j| j.name == "boom")
+            .unwrap()
+            .origin
+            .xyz[0],
+        robot
+            .joints
+            .iter()
+            .find(|j| j.name == "stick")
+            .unwrap()
+            .origin
+            .xyz[0],
+        arm.payload.offset.x,
+    ];
+    for (name, length) in ["swing_link", "boom_link", "stick_link"].iter().zip(next) {
+        let link = robot.links.iter().find(|l| l.name == *name).unwrap();
+        let rod = link
+            .visual
+            .iter()
+            .find_map(|v| match v.geometry {
+                urdf_rs::Geometry::Cylinder { length: l, .. } => Some((l, v.origin.xyz[0])),
+                _ => None,
+            })
+            .unwrap_or_else(|| panic!("{name} has no rod"));
+        assert!(
+            (rod.0 - length).abs() < 1e-12,
+            "{name}: {} vs {length}",
+            rod.0
+        );
+        assert!(
+            (rod.1 - length / 2.0).abs() < 1e-12,
+            "{name}: centre {}",
+            rod.1
+        );
+    }
+    let stick = robot.links.iter().find(|l| l.name == "stick_link").unwrap();
+    let sphere = stick
+        .visual
+        .iter()
+        .find(|v| matches!(v.geometry, urdf_rs::Geometry::Sphere { .. }))
+        .unwrap();
+    assert!((sphere.origin.xyz[0] - arm.payload.offset.x).abs() < 1e-12);
+}
