@@ -1,7 +1,8 @@
 //! The closed loop: the plant integrated by fixed-step RK4 with `m = Ts / h` sub-steps per
 //! control period, the controller sampled at `t_k = k Ts` with a zero-order hold on `u`, the
 //! disturbance sampled once per period and held, the payload changed at its time, sensor noise
-//! on what the controller sees. After each RK4 step the pressures are clamped to the plant's
+//! on what the controller sees. The truth `theta` of each sample is the payload and the nominal
+//! disturbance in force then (`DisturbanceSpec::nominal_at`). After each RK4 step the pressures are clamped to the plant's
 //! bounds and the state is checked ([`crate::divergence`]); a divergence ends the run but keeps
 //! everything recorded up to it.
 //!
@@ -25,6 +26,7 @@ use crate::noise::NoisySensor;
 use crate::outcome::{Outcome, RunResult};
 use crate::record::{Record, RunObserver, Sample};
 use crate::scenario::{Scenario, substeps};
+use crate::theorem::{Theorem1aAccumulator, TheoremSample};
 
 /// A validated scenario with its plant and initial state, ready to run any controller.
 #[derive(Debug, Clone)]
@@ -126,9 +128,11 @@ impl Simulation {
         let mut next_change = 0;
         let mut disturbance = DisturbanceSource::new(s.disturbance.clone());
         let mut sensor = NoisySensor::new(s.sensor_noise);
-        let nominal = s.disturbance.nominal();
+        let bounds = &plant.hydraulics.numerics;
         let mut metrics =
-            MetricsAccumulator::new(s.duration, plant.hydraulics.input_saturation, ts);
+            MetricsAccumulator::new(s.duration, plant.hydraulics.input_saturation, ts)
+                .with_pressure_bounds(bounds.pressure_floor, bounds.pressure_ceiling, h)
+                .with_theorem(Theorem1aAccumulator::new(s, &plant, n as usize + 1));
         let max_saturated = s.numerics.max_saturated_time;
         let stop_at_bound = s.numerics.stop_at_pressure_bound;
         let mut x: PlantVector = self.initial.to_vector();
@@ -153,8 +157,8 @@ impl Simulation {
             let out = controller.step(&measurement, &reference, t);
             let u = out.command;
             let d = disturbance.sample(t);
-            let theta_true =
-                ParamVector::new(plant.payload_mass, nominal[0], nominal[1], nominal[2]);
+            let tn = s.disturbance.nominal_at(t);
+            let theta_true = ParamVector::new(plant.payload_mass, tn[0], tn[1], tn[2]);
             let z1 = state.q - reference.qd;
             metrics.update(
                 t,
@@ -164,6 +168,18 @@ impl Simulation {
                 &out.diagnostics.theta_hat,
                 &theta_true,
             );
+            if let Some(theorem) = &mut metrics.theorem {
+                let sample = TheoremSample {
+                    t,
+                    q: &state.q,
+                    q_dot: &state.q_dot,
+                    reference: &reference,
+                    diagnostics: &out.diagnostics,
+                    theta_true: &theta_true,
+                    disturbance: &d,
+                };
+                theorem.update(&plant, &sample);
+            }
             if s.logging.enabled && (k % decimation == 0 || k == n) {
                 let sample = Sample {
                     t,
@@ -224,7 +240,12 @@ impl Simulation {
                 }
                 x = rk4_step(|tt, xx| plant.derivative(tt, xx, &u, &d), tj, &x, h);
                 plant_steps += 1;
-                if let Some(v) = clamp_and_check(&mut x, &plant, stop_at_bound) {
+                let violation = clamp_and_check(&mut x, &plant, stop_at_bound);
+                let after = PlantState::from_vector(&x);
+                metrics
+                    .pressure
+                    .update(tj + h, &after.p_cap.into(), &after.p_rod.into());
+                if let Some(v) = violation {
                     let (quantity, value) = v.describe(&x, &plant);
                     t_reached = tj + h;
                     outcome = Outcome::Diverged {
@@ -237,13 +258,12 @@ impl Simulation {
             }
         }
         let wall = started.elapsed().as_secs_f64();
-        let mut metrics = metrics.finish(
+        let metrics = metrics.finish(
             &s.name,
             &self.joint_names,
             (plant_steps, t_reached, wall),
             !outcome.is_completed(),
         );
-        metrics.theorem_1a = crate::theorem::theorem_1a(s, &plant, record.samples());
         observer.on_finish(&outcome, &metrics);
         RunResult {
             record,

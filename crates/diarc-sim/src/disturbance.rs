@@ -105,14 +105,28 @@ impl DisturbanceSpec {
         }
     }
 
-    /// The nominal (constant) part `Tn` of the disturbance (N m): what the estimator should
-    /// find as theta2. For the Gaussian model it is the mean; for the others, the value at 0 or
-    /// the offset.
+    /// The nominal part `Tn` at `t = 0` (N m), [`Self::nominal_at`]: what the initial
+    /// equilibrium holds and the truth the run starts from.
     pub fn nominal(&self) -> JointVector {
+        self.nominal_at(0.0)
+    }
+
+    /// The nominal (constant) part `Tn` of the disturbance in force at `t` (s), N m: the truth
+    /// theta2 the estimator should find, `T = Tn + T~` with `T~` the part (2) leaves to the
+    /// robust feedback. Constant: the torque. Step: `before` for `t < time`, `after` from then
+    /// on (the same rule as [`DisturbanceSource::sample`], so after the step `T~ = 0` again).
+    /// For the time-varying models, the constant part about which they vary: the Gaussian's
+    /// mean (`T~` the bounded noise), the sinusoid's offset (`T~` the oscillation; its mean over
+    /// a period is 0).
+    pub fn nominal_at(&self, t: f64) -> JointVector {
         match self {
             Self::Constant { torque } => JointVector::from(*torque),
             Self::Gaussian { mean, .. } => JointVector::from(*mean),
-            Self::Step { before, .. } => JointVector::from(*before),
+            Self::Step {
+                before,
+                after,
+                time,
+            } => JointVector::from(if t < *time { *before } else { *after }),
             Self::Sinusoid { offset, .. } => JointVector::from(*offset),
         }
     }
@@ -157,11 +171,7 @@ impl DisturbanceSource {
                 };
                 mean[i] + sigma[i] * w
             }),
-            DisturbanceSpec::Step {
-                before,
-                after,
-                time,
-            } => JointVector::from(if t < *time { *before } else { *after }),
+            DisturbanceSpec::Step { .. } => self.spec.nominal_at(t),
             DisturbanceSpec::Sinusoid {
                 offset,
                 amplitude,
@@ -224,6 +234,42 @@ mod tests {
             phase: [0.0; 3],
         });
         assert!((w.sample(1.0)[1] - 3.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn nominal_part_follows_the_step_and_is_the_constant_part_otherwise() {
+        let step = DisturbanceSpec::Step {
+            before: [1.0, 2.0, 3.0],
+            after: [-4.0, 5.0, 6.0],
+            time: 0.5,
+        };
+        let mut s = DisturbanceSource::new(step.clone());
+        for t in [0.0, 0.49, 0.5, 2.0] {
+            assert_eq!(
+                step.nominal_at(t),
+                s.sample(t),
+                "a step is all nominal, t = {t}"
+            );
+        }
+        assert_eq!(step.nominal(), JointVector::new(1.0, 2.0, 3.0));
+        assert_eq!(step.nominal_at(0.5), JointVector::new(-4.0, 5.0, 6.0));
+        let early = DisturbanceSpec::Step {
+            before: [1.0; 3],
+            after: [2.0; 3],
+            time: 0.0,
+        };
+        assert_eq!(
+            early.nominal(),
+            JointVector::from([2.0; 3]),
+            "in force at t = 0"
+        );
+        let wave = DisturbanceSpec::Sinusoid {
+            offset: [7.0; 3],
+            amplitude: [2.0; 3],
+            frequency: 1.0,
+            phase: [0.0; 3],
+        };
+        assert_eq!(wave.nominal_at(0.3), JointVector::from([7.0; 3]));
     }
 
     #[test]

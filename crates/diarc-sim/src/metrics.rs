@@ -1,9 +1,12 @@
 //! Run metrics: tracking error per joint (max |z1|, max |z1| over the last second, RMS z1),
 //! valve input (max |u|, fraction of time saturated), parameter estimates against the truth
-//! (final values, the time each enters and stays within 5 %), and cost (steps, wall time,
-//! real-time factor). All over every control sample, from the true state.
+//! (final values, the time each enters and stays within 5 %), the Theorem 1A check, and cost
+//! (steps, wall time, real-time factor). All over every control sample, from the true state,
+//! logged or not; pressure-bound contact ([`crate::pressure_bound`]) over every plant step.
 
+use crate::pressure_bound::{PressureBoundAccumulator, PressureBoundContact};
 use crate::saturation::SaturationStretches;
+use crate::theorem::Theorem1aAccumulator;
 use diarc_core::{JointVector, ParamVector};
 use serde::{Deserialize, Serialize};
 
@@ -16,7 +19,8 @@ pub const CONVERGENCE_BAND: f64 = 0.05;
 /// paper's `2 min{k2, k3 inf Ic} / max{kM, IM}`; kM, IM, Ic_min over the visited postures) and
 /// `epsV = eps2 + eps3`. Also the worst value of the step-1 robust condition (18)(i),
 /// `z2^T [J^T PLds - phi2 theta~ + T~] <= eps2`, with the true theta and T.
-/// Computed for the backstepping controllers (diarc, direct_arc, robust) from the logged samples.
+/// Computed for the backstepping controllers (diarc, direct_arc, robust) on every control
+/// sample ([`crate::theorem`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Theorem1a {
     /// `lV` (1/s).
@@ -33,17 +37,19 @@ pub struct Theorem1a {
     pub worst_time: f64,
     /// `V3 / bound` at the last sample.
     pub final_ratio: f64,
-    /// Fraction of logged samples with `V3 <= bound`.
+    /// Fraction of control samples with `V3 <= bound`.
     pub fraction_within: f64,
     /// Largest left-hand side of condition (18)(i) over the run (must stay <= eps2).
     pub condition_18_max: f64,
     /// `eps2`.
     pub eps2: f64,
-    /// Whether `V3 <= bound` held at every logged sample.
+    /// Whether `V3 <= bound` held at every control sample.
     pub holds: bool,
 }
 
 /// The metrics of one run (serialised as the CLI's summary JSON). Units: rad, V, kg, N m, s.
+/// The truth `theta` is the one in force at each sample: the payload after its changes, the
+/// constant part of the active disturbance ([`crate::disturbance::DisturbanceSpec::nominal_at`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Metrics {
     /// Scenario name.
@@ -77,9 +83,14 @@ pub struct Metrics {
     /// Time (s) from which each estimate stays within 5 % of the truth to the end; `None` if
     /// it is outside at the end (or never inside).
     pub theta_within_5pct_since: [Option<f64>; 4],
-    /// The Theorem 1A bound check. `None`: not computed (always for controllers other than
-    /// DIARC; for DIARC until the controller side provides it).
+    /// The Theorem 1A bound check, on every control sample. `None` for the PID (no
+    /// backstepping errors) and for a run of fewer than two control samples.
     pub theorem_1a: Option<Theorem1a>,
+    /// Per joint and chamber, time at the cavitation floor / relief ceiling and first contact
+    /// (see [`crate::pressure_bound`]); only nonzero with `numerics.stop_at_pressure_bound =
+    /// false`, or at the step that stops the run.
+    #[serde(default)]
+    pub pressure_bound: PressureBoundContact,
     /// Control samples taken (controller steps).
     pub control_steps: u64,
     /// RK4 steps of the plant.
@@ -92,6 +103,15 @@ pub struct Metrics {
     pub real_time_factor: f64,
     /// Whether the run diverged (or was stopped by an observer).
     pub diverged: bool,
+}
+
+impl Metrics {
+    /// The pressure-bound contact as one line for a table (`none`, or per chamber that touched
+    /// a bound: its time there and its first contact, e.g. `swing cap floor 0.0120 s from
+    /// 1.5700 s`).
+    pub fn pressure_bound_summary(&self) -> String {
+        self.pressure_bound.describe(&self.joint_names)
+    }
 }
 
 /// Streaming accumulator of [`Metrics`]; `update` is allocation-free.
@@ -108,6 +128,10 @@ pub(crate) struct MetricsAccumulator {
     saturated_any: u64,
     /// Saturation stretches (the simulator also reads the current one).
     pub stretches: SaturationStretches,
+    /// Pressure-bound contact, updated by the simulator after every plant step.
+    pub pressure: PressureBoundAccumulator,
+    /// The Theorem 1A check, updated by the simulator on every control sample.
+    pub theorem: Option<Theorem1aAccumulator>,
     theta_hat: ParamVector,
     theta_true: ParamVector,
     inside_since: [Option<f64>; 4],
@@ -127,10 +151,25 @@ impl MetricsAccumulator {
             saturated: [0; 3],
             saturated_any: 0,
             stretches: SaturationStretches::new(period),
+            pressure: PressureBoundAccumulator::new(f64::NEG_INFINITY, f64::INFINITY, 0.0),
+            theorem: None,
             theta_hat: ParamVector::zeros(),
             theta_true: ParamVector::zeros(),
             inside_since: [None; 4],
         }
+    }
+
+    /// Count pressure-bound contact against the plant's `floor` / `ceiling` (Pa), sampled
+    /// every plant step of `step` s (without it, no contact is counted).
+    pub fn with_pressure_bounds(mut self, floor: f64, ceiling: f64, step: f64) -> Self {
+        self.pressure = PressureBoundAccumulator::new(floor, ceiling, step);
+        self
+    }
+
+    /// Run the Theorem 1A check (`None`: not for this controller).
+    pub fn with_theorem(mut self, theorem: Option<Theorem1aAccumulator>) -> Self {
+        self.theorem = theorem;
+        self
     }
 
     /// Add one control sample.
@@ -208,7 +247,8 @@ impl MetricsAccumulator {
             theta_true_final: self.theta_true.into(),
             theta_error_relative_final: rel.into(),
             theta_within_5pct_since: self.inside_since,
-            theorem_1a: None,
+            theorem_1a: self.theorem.as_ref().and_then(Theorem1aAccumulator::finish),
+            pressure_bound: self.pressure.finish(),
             control_steps: self.n,
             plant_steps,
             simulated_time,

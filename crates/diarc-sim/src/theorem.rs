@@ -1,92 +1,175 @@
 //! The Theorem 1A check of a run (see [`Theorem1a`]): with the true `M`, `I = |M|` and `theta`,
-//! known in simulation, compute `V3(t) = 1/2 z2^T M z2 + 1/2 I z3^T z3` along the logged samples
+//! known in simulation, compute `V3(t) = 1/2 z2^T M z2 + 1/2 I z3^T z3` at every control sample
 //! and compare it with the bound (40); also the worst value of the robust condition (18)(i).
+//!
+//! [`Theorem1aAccumulator`] runs inside the closed loop on every control sample, whether or not
+//! the run is logged. The bound's rate `lV` depends on the model bounds over the whole run, so
+//! the ratios `V3 / bound` are taken at the end from the stored `(t, V3)` pairs: 16 bytes per
+//! control sample, preallocated before the loop (160 kB for the paper's 10 s at 1 ms).
 
-use diarc_core::JointVector;
 use diarc_core::arm::{determinant, payload_split};
-use diarc_core::control::ControllerKind;
-use diarc_core::hydraulics::moment_arms;
+use diarc_core::control::{ControlDiagnostics, ControllerKind, Reference};
+use diarc_core::hydraulics::{CylinderGeometry, moment_arms};
 use diarc_core::plant::Plant;
+use diarc_core::{JointVector, ParamVector};
 use nalgebra::Matrix3x4;
 
 use crate::metrics::Theorem1a;
 use crate::record::Sample;
 use crate::scenario::Scenario;
 
-/// The check over `samples` (true plant quantities and the controller's z2, z3), or `None`
-/// for the PID (no backstepping errors) or fewer than two samples.
-pub fn theorem_1a(scenario: &Scenario, plant: &Plant, samples: &[Sample]) -> Option<Theorem1a> {
-    let c = &scenario.controller;
-    if c.kind == ControllerKind::Pid || samples.len() < 2 {
-        return None;
+/// What one control sample contributes: the true state, the reference, the controller's
+/// signals, and the true `theta` and disturbance `T` (N m) in force.
+#[derive(Debug, Clone, Copy)]
+pub struct TheoremSample<'a> {
+    /// Time (s).
+    pub t: f64,
+    /// True joint angles (rad).
+    pub q: &'a JointVector,
+    /// True joint rates (rad/s).
+    pub q_dot: &'a JointVector,
+    /// The reference at `t`.
+    pub reference: &'a Reference,
+    /// The controller's `z2`, `z3`, `theta^`, `PLds`.
+    pub diagnostics: &'a ControlDiagnostics,
+    /// True `theta = [mL (kg), Tn (N m)]`.
+    pub theta_true: &'a ParamVector,
+    /// Disturbance torque applied over the period (N m).
+    pub disturbance: &'a JointVector,
+}
+
+/// Streaming Theorem 1A check; `update` is allocation-free (within the preallocated capacity).
+#[derive(Debug, Clone)]
+pub struct Theorem1aAccumulator {
+    k1: JointVector,
+    k2_min: f64,
+    k3_min: f64,
+    eps2: f64,
+    eps_v: f64,
+    geometry: [CylinderGeometry; 3],
+    /// `(t, V3)` per sample.
+    v3: Vec<(f64, f64)>,
+    k_m: f64,
+    i_m: f64,
+    ic_min: f64,
+    condition_18_max: f64,
+}
+
+impl Theorem1aAccumulator {
+    /// For `scenario`'s controller on `plant`, room for `samples` samples; `None` for the PID
+    /// (no backstepping errors).
+    pub fn new(scenario: &Scenario, plant: &Plant, samples: usize) -> Option<Self> {
+        let c = &scenario.controller;
+        if c.kind == ControllerKind::Pid {
+            return None;
+        }
+        let g = &c.gains;
+        Some(Self {
+            k1: JointVector::from(g.k1),
+            k2_min: g.k2.iter().copied().fold(f64::INFINITY, f64::min),
+            k3_min: g.k3.iter().copied().fold(f64::INFINITY, f64::min),
+            eps2: g.eps2,
+            eps_v: g.eps2 + g.eps3,
+            geometry: plant.hydraulics.geometry(),
+            v3: Vec::with_capacity(samples),
+            k_m: 0.0,
+            i_m: 0.0,
+            ic_min: f64::INFINITY,
+            condition_18_max: f64::NEG_INFINITY,
+        })
     }
-    let g = &c.gains;
-    let geometry = plant.hydraulics.geometry();
-    // Pass 1: V3 and the condition residual at each sample; the model bounds over the run.
-    let (mut k_m, mut i_m, mut ic_min) = (0.0_f64, 0.0_f64, f64::INFINITY);
-    let mut v3 = Vec::with_capacity(samples.len());
-    let mut condition_18_max = f64::NEG_INFINITY;
-    for s in samples {
-        let split = payload_split(&plant.arm, &s.q, &s.q_dot);
-        let ml_true = s.theta_true[0];
-        let m = split.mass_matrix(ml_true);
+
+    /// Add one control sample: `V3`, the condition residual, the model bounds at its posture.
+    pub fn update(&mut self, plant: &Plant, s: &TheoremSample<'_>) {
+        let split = payload_split(&plant.arm, s.q, s.q_dot);
+        let m = split.mass_matrix(s.theta_true[0]);
         let det = determinant(&m);
-        k_m = k_m.max(m.symmetric_eigenvalues().max());
-        i_m = i_m.max(det);
-        ic_min = ic_min.min(determinant(&split.mc));
-        let d = &s.diagnostics;
-        v3.push(0.5 * d.z2.dot(&(m * d.z2)) + 0.5 * det * d.z3.dot(&d.z3));
+        self.k_m = self.k_m.max(m.symmetric_eigenvalues().max());
+        self.i_m = self.i_m.max(det);
+        self.ic_min = self.ic_min.min(determinant(&split.mc));
+        let d = s.diagnostics;
+        self.v3.push((
+            s.t,
+            0.5 * d.z2.dot(&(m * d.z2)) + 0.5 * det * d.z3.dot(&d.z3),
+        ));
         // (18)(i): z2^T [J^T PLds - phi2 theta~ + T~], phi2 = [-(ML qr'' + CL qr' + GL), I3].
-        let r = scenario.trajectory.reference(s.t);
-        let k1 = JointVector::from(g.k1);
-        let qr_dot = r.qd_dot - k1.component_mul(&(s.q - r.qd));
-        let qr_ddot = r.qd_ddot - k1.component_mul(&(s.q_dot - r.qd_dot));
+        let r = s.reference;
+        let qr_dot = r.qd_dot - self.k1.component_mul(&(s.q - r.qd));
+        let qr_ddot = r.qd_ddot - self.k1.component_mul(&(s.q_dot - r.qd_dot));
         let mut phi2 = Matrix3x4::zeros();
         phi2.set_column(0, &-(split.ml * qr_ddot + split.cl * qr_dot + split.gl));
         phi2.fixed_view_mut::<3, 3>(0, 1).fill_with_identity();
         let theta_err = d.theta_hat - s.theta_true;
-        let t_err =
-            s.disturbance - JointVector::new(s.theta_true[1], s.theta_true[2], s.theta_true[3]);
-        let j = moment_arms(&geometry, &s.q);
-        let robust = j.component_mul(&d.pld_robust);
-        condition_18_max = condition_18_max.max(d.z2.dot(&(robust - phi2 * theta_err + t_err)));
+        let tn = s.theta_true.fixed_rows::<3>(1).into_owned();
+        let t_err = s.disturbance - tn;
+        let robust = moment_arms(&self.geometry, s.q).component_mul(&d.pld_robust);
+        let lhs = d.z2.dot(&(robust - phi2 * theta_err + t_err));
+        self.condition_18_max = self.condition_18_max.max(lhs);
     }
-    let k2_min = g.k2.iter().copied().fold(f64::INFINITY, f64::min);
-    let k3_min = g.k3.iter().copied().fold(f64::INFINITY, f64::min);
-    let lambda_v = 2.0 * (k2_min / k_m).min(k3_min * ic_min / i_m);
-    let eps_v = g.eps2 + g.eps3;
-    // Pass 2: the bound from the first sample on.
-    let t0 = samples[0].t;
-    let (mut max_ratio, mut worst_time) = (0.0_f64, t0);
-    let (mut within, mut final_ratio) = (0usize, 0.0);
-    for (s, v) in samples.iter().zip(&v3) {
-        let decay = (-lambda_v * (s.t - t0)).exp();
-        let bound = decay * v3[0] + eps_v / lambda_v * (1.0 - decay);
-        let ratio = if bound > 0.0 {
-            v / bound
-        } else if *v > 0.0 {
-            f64::INFINITY
-        } else {
-            0.0
-        };
-        within += usize::from(ratio <= 1.0);
-        final_ratio = ratio;
-        if ratio > max_ratio {
-            max_ratio = ratio;
-            worst_time = s.t;
+
+    /// The check over the samples so far (`None` below two samples): `lV = 2 min(k2_min / kM,
+    /// k3_min Ic_min / IM)` over the visited postures, then the bound (40) from the first one.
+    pub fn finish(&self) -> Option<Theorem1a> {
+        if self.v3.len() < 2 {
+            return None;
         }
+        let lambda_v = 2.0 * (self.k2_min / self.k_m).min(self.k3_min * self.ic_min / self.i_m);
+        let (t0, v0) = self.v3[0];
+        let (mut max_ratio, mut worst_time) = (0.0_f64, t0);
+        let (mut within, mut final_ratio, mut v3_max) = (0usize, 0.0, 0.0_f64);
+        for &(t, v) in &self.v3 {
+            let decay = (-lambda_v * (t - t0)).exp();
+            let bound = decay * v0 + self.eps_v / lambda_v * (1.0 - decay);
+            let ratio = if bound > 0.0 {
+                v / bound
+            } else if v > 0.0 {
+                f64::INFINITY
+            } else {
+                0.0
+            };
+            within += usize::from(ratio <= 1.0);
+            final_ratio = ratio;
+            v3_max = v3_max.max(v);
+            if ratio > max_ratio {
+                max_ratio = ratio;
+                worst_time = t;
+            }
+        }
+        Some(Theorem1a {
+            lambda_v,
+            eps_v: self.eps_v,
+            v3_initial: v0,
+            v3_max,
+            max_ratio,
+            worst_time,
+            final_ratio,
+            fraction_within: within as f64 / self.v3.len() as f64,
+            condition_18_max: self.condition_18_max,
+            eps2: self.eps2,
+            holds: max_ratio <= 1.0,
+        })
     }
-    Some(Theorem1a {
-        lambda_v,
-        eps_v,
-        v3_initial: v3[0],
-        v3_max: v3.iter().copied().fold(0.0, f64::max),
-        max_ratio,
-        worst_time,
-        final_ratio,
-        fraction_within: within as f64 / samples.len() as f64,
-        condition_18_max,
-        eps2: g.eps2,
-        holds: max_ratio <= 1.0,
-    })
+}
+
+/// The check over recorded `samples` (e.g. a log read back), or `None` for the PID or fewer
+/// than two samples. A run computes it on every control sample itself (`Metrics::theorem_1a`);
+/// over a decimated record this sees only the recorded samples.
+pub fn theorem_1a(scenario: &Scenario, plant: &Plant, samples: &[Sample]) -> Option<Theorem1a> {
+    let mut acc = Theorem1aAccumulator::new(scenario, plant, samples.len())?;
+    for s in samples {
+        let reference = scenario.trajectory.reference(s.t);
+        acc.update(
+            plant,
+            &TheoremSample {
+                t: s.t,
+                q: &s.q,
+                q_dot: &s.q_dot,
+                reference: &reference,
+                diagnostics: &s.diagnostics,
+                theta_true: &s.theta_true,
+                disturbance: &s.disturbance,
+            },
+        );
+    }
+    acc.finish()
 }

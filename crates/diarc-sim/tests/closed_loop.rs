@@ -311,10 +311,39 @@ fn logging_disabled_records_nothing_but_still_measures() {
     assert_eq!(r.metrics.control_steps, 501);
     assert!(r.metrics.max_abs_z1.iter().all(|e| e.is_finite()));
     let json = serde_json::to_string(&r.metrics).unwrap();
-    assert!(
-        json.contains("\"max_abs_z1\"") && json.contains("\"theorem_1a\":null"),
-        "{json}"
-    );
+    assert!(json.contains("\"max_abs_z1\""), "{json}");
+}
+
+/// The Theorem 1A check runs on every control sample inside the loop: without a record it is
+/// the same as with one, and it equals the check recomputed afterwards from the full record
+/// (decimation 1, every sample), and is not the check over a decimated record.
+#[test]
+fn theorem_1a_is_computed_on_every_sample_logged_or_not() {
+    let run = |logging: &str, decimation: &str| {
+        let sim = Simulation::new(scenario(&[
+            ("duration", "0.5"),
+            ("logging.enabled", logging),
+            ("logging.decimation", decimation),
+        ]))
+        .unwrap();
+        let r = sim.run_scenario(&mut ()).unwrap();
+        (sim, r)
+    };
+    let (sim, logged) = run("true", "1");
+    let (_, unlogged) = run("false", "1");
+    let (_, decimated) = run("true", "7");
+    let every = logged.metrics.theorem_1a.expect("computed for diarc");
+    assert_eq!(unlogged.metrics.theorem_1a, Some(every), "logging off");
+    assert_eq!(decimated.metrics.theorem_1a, Some(every), "decimated log");
+    let offline =
+        diarc_sim::theorem::theorem_1a(sim.scenario(), sim.plant(), logged.record.samples());
+    assert_eq!(offline, Some(every), "from the full record");
+    let sparse =
+        diarc_sim::theorem::theorem_1a(sim.scenario(), sim.plant(), decimated.record.samples())
+            .unwrap();
+    assert_ne!(sparse, every, "a decimated record sees fewer samples");
+    let json = serde_json::to_string(&unlogged.metrics).unwrap();
+    assert!(json.contains("\"theorem_1a\":{"), "{json}");
 }
 
 /// Holds the boom valve wide open (a stuck spool) and the others closed.
