@@ -66,8 +66,9 @@ def cli_binary() -> pathlib.Path | None:
 def time_cli(exe: pathlib.Path, scenario: str, runs: int) -> tuple[list[float], dict]:
     """Time `diarc run --no-log` (no record, no file); then one logged run for the summary.
 
-    The timed runs keep no record, so their summary has no Theorem 1A check; the summary
-    compared with Python's comes from one extra run that records and logs like `diarc.run`.
+    The timed runs keep no record (their summary still holds every metric, the Theorem 1A
+    check included); the summary compared with Python's comes from one extra run that records
+    and logs like `diarc.run`.
     """
     seconds = []
     with tempfile.TemporaryDirectory() as tmp:

@@ -1,6 +1,8 @@
 //! Prints the paper-reproduction tables of the README: every controller on `paper-constant`
 //! and on `paper-gaussian` over several seeds, and the DIARC sample-time margin; with the
-//! argument `robust`, every controller on the `robust-*` scenarios.
+//! argument `robust`, every controller on the `robust-*` scenarios. Each row says which chamber
+//! pressures sat at the cavitation floor or relief ceiling (held there, see `run`): time at the
+//! bound and first contact.
 //! Run: `cargo run --release --example paper_table [robust]`.
 
 use ::diarc::sim::{RunResult, Scenario, Simulation};
@@ -30,7 +32,7 @@ fn row(label: &str, r: &RunResult) {
         .theta_within_5pct_since
         .map(|s| s.map_or("never".to_string(), |t| format!("{t:.2}")));
     println!(
-        "| {label} | {} | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} | {} | {} |",
+        "| {label} | {} | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} | {} | {} | {} |",
         mrad(m.max_abs_z1),
         mrad(m.max_abs_z1_last_second),
         mrad(m.rms_z1),
@@ -54,6 +56,7 @@ fn row(label: &str, r: &RunResult) {
         } else {
             "n/a".to_string()
         },
+        m.pressure_bound_summary(),
         r.outcome,
     );
 }
@@ -63,10 +66,7 @@ fn main() {
         robust_table();
         return;
     }
-    println!(
-        "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | outcome |"
-    );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    header();
     for kind in ["diarc", "direct_arc", "robust", "pid"] {
         row(
             &format!("paper-constant, {kind}"),
@@ -87,9 +87,9 @@ fn main() {
     }
     println!();
     println!(
-        "| DIARC sample time | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | max abs u (V) | saturated | outcome |"
+        "| DIARC sample time | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | max abs u (V) | saturated | pressure at a bound (time there, first contact) | outcome |"
     );
-    println!("| --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- |");
     for ts in ["1e-3", "2e-3", "3e-3", "4e-3", "4.5e-3", "5e-3", "6e-3"] {
         let r = run(
             "paper-constant",
@@ -97,13 +97,14 @@ fn main() {
         );
         let m = &r.metrics;
         println!(
-            "| {ts} s | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} |",
+            "| {ts} s | {} | {} | {:.2} / {:.2} / {:.2} | {:.3} | {} | {} |",
             mrad(m.max_abs_z1),
             mrad(m.max_abs_z1_last_second),
             m.max_abs_u[0],
             m.max_abs_u[1],
             m.max_abs_u[2],
             m.saturated_fraction_any,
+            m.pressure_bound_summary(),
             r.outcome
         );
     }
@@ -111,9 +112,9 @@ fn main() {
 
 fn header() {
     println!(
-        "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | outcome |"
+        "| run | max abs z1 (mrad) | max abs z1, last 1 s (mrad) | RMS z1 (mrad) | max abs u (V) | saturated | estimate error at end (%: mL, Tn1-3) | within 5 % since (s) | pressure at a bound (time there, first contact) | outcome |"
     );
-    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    println!("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
 }
 
 fn robust_table() {

@@ -216,6 +216,11 @@ def test_logging_decimation_and_disabled_logging():
     off = diarc.run(duration=0.1, logging__enabled=False)
     assert len(off) == 0 and off.q.shape == (0, 3) and off.theta_hat.shape == (0, 4)
     assert off.summary["control_steps"] == 101
+    # The Theorem 1A check and the pressure-bound contact do not need the record.
+    assert off.summary["theorem_1a"] == r.summary["theorem_1a"] is not None
+    contact = off.summary["pressure_bound"]
+    assert set(contact) == {"floor_time", "ceiling_time", "floor_first", "ceiling_first"}
+    assert contact["floor_first"] == [[None, None]] * 3
 
 
 def test_to_pandas(short_run):
