@@ -8,7 +8,9 @@
 //!
 //! Samples `k = 0 ..= N` (`N = round(duration / Ts)`): at each, measure, step the controller,
 //! record, then (except at `N`) integrate one period. Allocation-free inside the loop apart from
-//! the preallocated record and the observer.
+//! the preallocated record, the preallocated Theorem 1A buffer ([`crate::theorem`]) and the
+//! observer. Metrics are taken on every control sample, pressure-bound contact after every
+//! plant step ([`crate::pressure_bound`]).
 
 use std::time::Instant;
 

@@ -5,7 +5,8 @@
 //! [`Theorem1aAccumulator`] runs inside the closed loop on every control sample, whether or not
 //! the run is logged. The bound's rate `lV` depends on the model bounds over the whole run, so
 //! the ratios `V3 / bound` are taken at the end from the stored `(t, V3)` pairs: 16 bytes per
-//! control sample, preallocated before the loop (160 kB for the paper's 10 s at 1 ms).
+//! control sample, preallocated before the loop (160 kB for the paper's 10 s at 1 ms; 1.6 GB
+//! at the validation limit of 1e8 control periods).
 
 use diarc_core::arm::{determinant, payload_split};
 use diarc_core::control::{ControlDiagnostics, ControllerKind, Reference};
@@ -13,10 +14,44 @@ use diarc_core::hydraulics::{CylinderGeometry, moment_arms};
 use diarc_core::plant::Plant;
 use diarc_core::{JointVector, ParamVector};
 use nalgebra::Matrix3x4;
+use serde::{Deserialize, Serialize};
 
-use crate::metrics::Theorem1a;
 use crate::record::Sample;
 use crate::scenario::Scenario;
+
+/// The Theorem 1A check along a run: `V3 = 1/2 z2^T M z2 + 1/2 I z3^T z3` (true `M`, true
+/// `I = |M|`) against the bound (40) `exp(-lV t) V3(0) + (epsV/lV)(1 - exp(-lV t))`, with
+/// `lV = 2 min(k2_min / kM, k3_min Ic_min / IM)` (the dimensionally consistent reading of the
+/// paper's `2 min{k2, k3 inf Ic} / max{kM, IM}`; kM, IM, Ic_min over the visited postures) and
+/// `epsV = eps2 + eps3`. Also the worst value of the step-1 robust condition (18)(i),
+/// `z2^T [J^T PLds - phi2 theta~ + T~] <= eps2`, with the true theta and T.
+/// Computed for the backstepping controllers (diarc, direct_arc, robust) on every control
+/// sample ([`crate::theorem`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Theorem1a {
+    /// `lV` (1/s).
+    pub lambda_v: f64,
+    /// `epsV = eps2 + eps3` (W; the units of `V3'` as printed in the paper).
+    pub eps_v: f64,
+    /// `V3(0)`.
+    pub v3_initial: f64,
+    /// Largest `V3` over the run.
+    pub v3_max: f64,
+    /// Largest `V3(t) / bound(t)` over the run (<= 1 when the bound holds).
+    pub max_ratio: f64,
+    /// Time (s) of that largest ratio.
+    pub worst_time: f64,
+    /// `V3 / bound` at the last sample.
+    pub final_ratio: f64,
+    /// Fraction of control samples with `V3 <= bound`.
+    pub fraction_within: f64,
+    /// Largest left-hand side of condition (18)(i) over the run (must stay <= eps2).
+    pub condition_18_max: f64,
+    /// `eps2`.
+    pub eps2: f64,
+    /// Whether `V3 <= bound` held at every control sample.
+    pub holds: bool,
+}
 
 /// What one control sample contributes: the true state, the reference, the controller's
 /// signals, and the true `theta` and disturbance `T` (N m) in force.
