@@ -5,8 +5,11 @@
 //! [`Theorem1aAccumulator`] runs inside the closed loop on every control sample, whether or not
 //! the run is logged. The bound's rate `lV` depends on the model bounds over the whole run, so
 //! the ratios `V3 / bound` are taken at the end from the stored `(t, V3)` pairs: 16 bytes per
-//! control sample, preallocated before the loop (160 kB for the paper's 10 s at 1 ms; 1.6 GB
-//! at the validation limit of 1e8 control periods).
+//! control sample, preallocated before the loop (160 kB for the paper's 10 s at 1 ms). The
+//! buffer holds at most [`MAX_STORED`] pairs (16 MB): a longer run keeps every second stored
+//! pair when it fills and from then on stores every second sample, and so on (stride 2, 4, ...),
+//! so the ratios are over an evenly thinned set of samples (`Theorem1a::stride` says which);
+//! the model bounds, condition (18)(i) and the final ratio still see every sample.
 
 use diarc_core::arm::{determinant, payload_split};
 use diarc_core::control::{ControlDiagnostics, ControllerKind, Reference};
@@ -18,6 +21,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::record::Sample;
 use crate::scenario::Scenario;
+
+/// Most `(t, V3)` pairs a run stores for the check (1e6: 16 MB; 16.7 min at 1 kHz unthinned).
+pub const MAX_STORED: usize = 1_000_000;
 
 /// The Theorem 1A check along a run: `V3 = 1/2 z2^T M z2 + 1/2 I z3^T z3` (true `M`, true
 /// `I = |M|`) against the bound (40) `exp(-lV t) V3(0) + (epsV/lV)(1 - exp(-lV t))`, with
@@ -37,13 +43,14 @@ pub struct Theorem1a {
     pub v3_initial: f64,
     /// Largest `V3` over the run.
     pub v3_max: f64,
-    /// Largest `V3(t) / bound(t)` over the run (<= 1 when the bound holds).
+    /// Largest `V3(t) / bound(t)` over the stored samples and the last one (<= 1 when the
+    /// bound holds).
     pub max_ratio: f64,
     /// Time (s) of that largest ratio.
     pub worst_time: f64,
     /// `V3 / bound` at the last sample.
     pub final_ratio: f64,
-    /// Fraction of control samples with `V3 <= bound`.
+    /// Fraction of control samples with `V3 <= bound` (of the stored ones: see `stride`).
     pub fraction_within: f64,
     /// Largest left-hand side of condition (18)(i) over the run (must stay <= eps2).
     pub condition_18_max: f64,
@@ -51,6 +58,14 @@ pub struct Theorem1a {
     pub eps2: f64,
     /// Whether `V3 <= bound` held at every control sample.
     pub holds: bool,
+    /// The ratios were taken on every `stride`-th control sample (1 unless the run had more
+    /// than [`MAX_STORED`] samples).
+    #[serde(default = "one")]
+    pub stride: u64,
+}
+
+fn one() -> u64 {
+    1
 }
 
 /// What one control sample contributes: the true state, the reference, the controller's
@@ -82,8 +97,16 @@ pub struct Theorem1aAccumulator {
     eps2: f64,
     eps_v: f64,
     geometry: [CylinderGeometry; 3],
-    /// `(t, V3)` per sample.
+    /// `(t, V3)` of every `stride`-th sample (at most [`MAX_STORED`]).
     v3: Vec<(f64, f64)>,
+    /// Store every `stride`-th sample (doubles when the buffer fills).
+    stride: u64,
+    /// Samples seen.
+    seen: u64,
+    /// The last sample's `(t, V3)`, for the final ratio.
+    last: (f64, f64),
+    /// Largest `V3` over every sample.
+    v3_max: f64,
     k_m: f64,
     i_m: f64,
     ic_min: f64,
@@ -106,7 +129,11 @@ impl Theorem1aAccumulator {
             eps2: g.eps2,
             eps_v: g.eps2 + g.eps3,
             geometry: plant.hydraulics.geometry(),
-            v3: Vec::with_capacity(samples),
+            v3: Vec::with_capacity(samples.min(MAX_STORED)),
+            stride: 1,
+            seen: 0,
+            last: (0.0, 0.0),
+            v3_max: 0.0,
             k_m: 0.0,
             i_m: 0.0,
             ic_min: f64::INFINITY,
@@ -123,10 +150,8 @@ impl Theorem1aAccumulator {
         self.i_m = self.i_m.max(det);
         self.ic_min = self.ic_min.min(determinant(&split.mc));
         let d = s.diagnostics;
-        self.v3.push((
-            s.t,
-            0.5 * d.z2.dot(&(m * d.z2)) + 0.5 * det * d.z3.dot(&d.z3),
-        ));
+        let v3 = 0.5 * d.z2.dot(&(m * d.z2)) + 0.5 * det * d.z3.dot(&d.z3);
+        self.store(s.t, v3);
         // (18)(i): z2^T [J^T PLds - phi2 theta~ + T~], phi2 = [-(ML qr'' + CL qr' + GL), I3].
         let r = s.reference;
         let qr_dot = r.qd_dot - self.k1.component_mul(&(s.q - r.qd));
@@ -142,6 +167,29 @@ impl Theorem1aAccumulator {
         self.condition_18_max = self.condition_18_max.max(lhs);
     }
 
+    /// Keep `(t, V3)` if it falls on the stride; halve the stored set and double the stride
+    /// when the buffer is full (in place, no allocation).
+    fn store(&mut self, t: f64, v3: f64) {
+        self.last = (t, v3);
+        self.v3_max = self.v3_max.max(v3);
+        let k = self.seen;
+        self.seen += 1;
+        if !k.is_multiple_of(self.stride) {
+            return;
+        }
+        if self.v3.len() == MAX_STORED {
+            for i in 0..MAX_STORED / 2 {
+                self.v3[i] = self.v3[2 * i];
+            }
+            self.v3.truncate(MAX_STORED / 2);
+            self.stride *= 2;
+            if !k.is_multiple_of(self.stride) {
+                return;
+            }
+        }
+        self.v3.push((t, v3));
+    }
+
     /// The check over the samples so far (`None` below two samples): `lV = 2 min(k2_min / kM,
     /// k3_min Ic_min / IM)` over the visited postures, then the bound (40) from the first one.
     pub fn finish(&self) -> Option<Theorem1a> {
@@ -150,21 +198,26 @@ impl Theorem1aAccumulator {
         }
         let lambda_v = 2.0 * (self.k2_min / self.k_m).min(self.k3_min * self.ic_min / self.i_m);
         let (t0, v0) = self.v3[0];
-        let (mut max_ratio, mut worst_time) = (0.0_f64, t0);
-        let (mut within, mut final_ratio, mut v3_max) = (0usize, 0.0, 0.0_f64);
-        for &(t, v) in &self.v3 {
+        let ratio = |t: f64, v: f64| {
             let decay = (-lambda_v * (t - t0)).exp();
             let bound = decay * v0 + self.eps_v / lambda_v * (1.0 - decay);
-            let ratio = if bound > 0.0 {
+            if bound > 0.0 {
                 v / bound
             } else if v > 0.0 {
                 f64::INFINITY
             } else {
                 0.0
-            };
+            }
+        };
+        let (mut max_ratio, mut worst_time) = (0.0_f64, t0);
+        let mut within = 0usize;
+        let final_ratio = ratio(self.last.0, self.last.1);
+        if final_ratio > max_ratio {
+            (max_ratio, worst_time) = (final_ratio, self.last.0);
+        }
+        for &(t, v) in &self.v3 {
+            let ratio = ratio(t, v);
             within += usize::from(ratio <= 1.0);
-            final_ratio = ratio;
-            v3_max = v3_max.max(v);
             if ratio > max_ratio {
                 max_ratio = ratio;
                 worst_time = t;
@@ -174,7 +227,7 @@ impl Theorem1aAccumulator {
             lambda_v,
             eps_v: self.eps_v,
             v3_initial: v0,
-            v3_max,
+            v3_max: self.v3_max,
             max_ratio,
             worst_time,
             final_ratio,
@@ -182,6 +235,7 @@ impl Theorem1aAccumulator {
             condition_18_max: self.condition_18_max,
             eps2: self.eps2,
             holds: max_ratio <= 1.0,
+            stride: self.stride,
         })
     }
 }
@@ -207,4 +261,63 @@ pub fn theorem_1a(scenario: &Scenario, plant: &Plant, samples: &[Sample]) -> Opt
         );
     }
     acc.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A run longer than the buffer: the stored set is every 4th of 2.5 x MAX_STORED samples,
+    /// exactly, and the final ratio and the largest V3 still come from every sample.
+    #[test]
+    fn a_long_run_thins_the_stored_samples_evenly() {
+        let s = Scenario::default();
+        let plant = s.plant().unwrap();
+        let mut acc = Theorem1aAccumulator::new(&s, &plant, usize::MAX).unwrap();
+        (acc.k_m, acc.i_m, acc.ic_min) = (50.0, 1.0, 0.5);
+        let n = 5 * MAX_STORED / 2;
+        let v = |k: usize| {
+            if k == n - 3 {
+                1e3
+            } else {
+                1.0 / (1.0 + k as f64)
+            }
+        };
+        for k in 0..n {
+            acc.store(k as f64 * 1e-3, v(k));
+        }
+        assert_eq!(acc.stride, 4);
+        assert_eq!(acc.v3.len(), n.div_ceil(4));
+        assert!(
+            acc.v3
+                .iter()
+                .enumerate()
+                .all(|(j, p)| *p == ((4 * j) as f64 * 1e-3, v(4 * j)))
+        );
+        let t = acc.finish().unwrap();
+        assert_eq!(t.stride, 4);
+        // The spike at n - 3 is not on the stride, but the largest V3 sees it.
+        assert_eq!(t.v3_max, 1e3);
+        let lambda = 2.0
+            * (s.controller
+                .gains
+                .k2
+                .iter()
+                .copied()
+                .fold(f64::INFINITY, f64::min)
+                / 50.0)
+                .min(
+                    s.controller
+                        .gains
+                        .k3
+                        .iter()
+                        .copied()
+                        .fold(f64::INFINITY, f64::min)
+                        * 0.5,
+                );
+        let tl = (n - 1) as f64 * 1e-3;
+        let decay = (-lambda * tl).exp();
+        let bound = decay * 1.0 + t.eps_v / lambda * (1.0 - decay);
+        assert!((t.final_ratio - v(n - 1) / bound).abs() <= 1e-12 * t.final_ratio);
+    }
 }
