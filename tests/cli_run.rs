@@ -302,3 +302,40 @@ fn ctrl_c_finishes_the_log_and_exits_130() {
     assert_eq!(info.metadata["outcome"]["status"], "aborted");
     assert!(info.count("/arm/state") > 0);
 }
+
+#[test]
+fn the_table_reports_pressure_bound_contact_and_the_theorem_1a_check() {
+    let (_dir, out) = diarc(&["run", "--no-log", "--set", "duration=0.5"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.contains("pressure at a bound: none"),
+        "{}",
+        out.stdout
+    );
+    assert!(
+        out.stdout.contains("Theorem 1A: V3 / bound (40) at most"),
+        "{}",
+        out.stdout
+    );
+    // The PID pulls the swing cap chamber to the cavitation floor (README: at 1.57 s).
+    let (_dir, out) = diarc(&[
+        "run",
+        "--no-log",
+        "--set",
+        "duration=2.0",
+        "--set",
+        "controller.kind=pid",
+        "--set",
+        "numerics.stop_at_pressure_bound=false",
+    ]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert!(
+        out.stdout.contains("pressure at a bound: swing cap floor"),
+        "{}",
+        out.stdout
+    );
+    assert!(
+        !out.stdout.contains("Theorem 1A"),
+        "no backstepping errors for the PID"
+    );
+}

@@ -86,6 +86,20 @@ pub fn metrics_table(m: &Metrics, outcome: &Outcome) -> String {
             since
         );
     }
+    let _ = writeln!(out, "  pressure at a bound: {}", m.pressure_bound_summary());
+    if let Some(t) = &m.theorem_1a {
+        let _ = writeln!(
+            out,
+            "  Theorem 1A: V3 / bound (40) at most {:.3} (t = {:.3} s), {:.3} at the end, \
+             within it {:.1} % of samples; condition (18)(i) at most {:.4} W (eps2 {} W)",
+            t.max_ratio,
+            t.worst_time,
+            t.final_ratio,
+            t.fraction_within * 100.0,
+            t.condition_18_max,
+            t.eps2
+        );
+    }
     let _ = writeln!(
         out,
         "  steps: {} control, {} plant; simulated {:.3} s in {:.3} s wall ({:.0}x real time)",
