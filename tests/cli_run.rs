@@ -339,3 +339,41 @@ fn the_table_reports_pressure_bound_contact_and_the_theorem_1a_check() {
         "no backstepping errors for the PID"
     );
 }
+
+#[test]
+fn ctrl_c_stops_an_unlogged_run_and_still_writes_its_summary() {
+    use std::process::{Command, Stdio};
+    let dir = tempfile::tempdir().unwrap();
+    let child = Command::new(env!("CARGO_BIN_EXE_diarc"))
+        .args([
+            "run",
+            "-q",
+            "--no-log",
+            "--summary",
+            "s.json",
+            "--set",
+            "duration=3000",
+        ])
+        .current_dir(dir.path())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // 600 s simulated takes about a minute in this build: interrupt it after validation
+    // (well under a second) and some simulation.
+    std::thread::sleep(std::time::Duration::from_millis(3000));
+    let kill = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(kill.success());
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{stderr}");
+    assert!(stderr.contains("interrupted"), "{stderr}");
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.json")).unwrap()).unwrap();
+    assert_eq!(summary["outcome"]["status"], "aborted", "{summary}");
+    let t = summary["metrics"]["simulated_time"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 600.0, "stopped at {t} s");
+    assert!(summary["log"].is_null());
+}

@@ -26,7 +26,7 @@ use crate::integrator::rk4_step;
 use crate::metrics::MetricsAccumulator;
 use crate::noise::NoisySensor;
 use crate::outcome::{Outcome, RunResult};
-use crate::record::{Record, RunObserver, Sample};
+use crate::record::{PROGRESS_EVERY, Record, RunObserver, Sample};
 use crate::scenario::{Scenario, substeps};
 use crate::theorem::{Theorem1aAccumulator, TheoremSample};
 
@@ -204,6 +204,16 @@ impl Simulation {
                     };
                     break 'run;
                 }
+            }
+            if !s.logging.enabled
+                && k % PROGRESS_EVERY == 0
+                && let Err(e) = observer.on_progress(t)
+            {
+                outcome = Outcome::Aborted {
+                    time: t,
+                    reason: e.to_string(),
+                };
+                break 'run;
             }
             if out.diagnostics.non_finite_input || !u.iter().all(|v| v.is_finite()) {
                 let value = first_non_finite(&measurement, &u);

@@ -42,11 +42,20 @@ pub struct Sample {
 ///
 /// `on_sample` is called at every logged sample (after decimation); an error stops the run,
 /// which then finishes normally with what was recorded (and `on_finish` is still called).
+/// Control samples between two [`RunObserver::on_progress`] calls of an unlogged run.
+pub const PROGRESS_EVERY: u64 = 64;
+
 pub trait RunObserver {
     /// Before the first sample.
     fn on_start(&mut self, _scenario: &Scenario) {}
     /// At each logged sample.
     fn on_sample(&mut self, _sample: &Sample) -> Result<(), SimError> {
+        Ok(())
+    }
+    /// Every [`PROGRESS_EVERY`] control samples of a run that logs nothing (so an observer
+    /// can still show progress or stop the run, e.g. on Ctrl-C), at simulated time `t` (s).
+    /// An error stops the run as [`Outcome::Aborted`](crate::outcome::Outcome::Aborted).
+    fn on_progress(&mut self, _t: f64) -> Result<(), SimError> {
         Ok(())
     }
     /// After the last sample, completed or not.

@@ -99,6 +99,14 @@ impl RunObserver for CliObserver {
         Ok(())
     }
 
+    fn on_progress(&mut self, t: f64) -> Result<(), SimError> {
+        if self.stop.load(Ordering::Relaxed) {
+            return Err(SimError::Observer(INTERRUPTED.to_string()));
+        }
+        self.progress(t);
+        Ok(())
+    }
+
     fn on_finish(&mut self, outcome: &Outcome, metrics: &Metrics) {
         if let Some(bar) = self.bar.take() {
             bar.finish_and_clear();

@@ -5,8 +5,7 @@
 use std::fs::File;
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::Ordering;
 
 use super::observer::{CliObserver, interrupt_flag};
 use super::table::{Summary, metrics_table};
@@ -48,6 +47,10 @@ fn create(path: &Path, make_parent: bool) -> Result<File, CliError> {
 
 /// Run; `defaults` makes missing output folders (the `out/` of a bare `diarc`).
 pub fn run(args: RunArgs, defaults: bool) -> Result<u8, CliError> {
+    // Ctrl-C from here on is caught (also during validation, which can take a while for a long
+    // run): it is checked at each logged sample, or every `PROGRESS_EVERY` control samples of
+    // an unlogged run; the run stops, its log (if any) is finished and the summary written.
+    let stop = interrupt_flag();
     let mut scenario = load_scenario(&args.scenario)?;
     let mut overrides = Vec::with_capacity(args.set.len());
     for item in &args.set {
@@ -88,13 +91,6 @@ pub fn run(args: RunArgs, defaults: bool) -> Result<u8, CliError> {
         None => None,
     };
 
-    // Ctrl-C is checked at each logged sample: without samples, keep the default (the process
-    // is killed; there is no log to finish).
-    let stop = if sim.scenario().logging.enabled {
-        interrupt_flag()
-    } else {
-        Arc::new(AtomicBool::new(false))
-    };
     let mut observer = CliObserver::new(logger, stop.clone(), args.quiet);
     let result = sim.run_scenario(&mut observer)?;
     let interrupted = stop.load(Ordering::SeqCst);
@@ -134,8 +130,13 @@ pub fn run(args: RunArgs, defaults: bool) -> Result<u8, CliError> {
     match &result.outcome {
         Outcome::Completed => Ok(code),
         _ if interrupted => {
+            let kept = match (&log_path, &args.summary) {
+                (Some(_), _) => "; the log is finished",
+                (None, Some(_)) => "; the summary is written",
+                (None, None) => "",
+            };
             eprintln!(
-                "diarc: interrupted at t = {:.3} s; the log is finished",
+                "diarc: interrupted at t = {:.3} s{kept}",
                 result.metrics.simulated_time
             );
             Ok(EXIT_INTERRUPTED)
