@@ -289,15 +289,7 @@ fn ctrl_c_finishes_the_log_and_exits_130() {
         assert!(started.elapsed().as_secs() < 60, "the run did not start");
         std::thread::sleep(std::time::Duration::from_millis(50));
     }
-    let kill = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(kill.success());
-    let out = child.wait_with_output().unwrap();
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(130), "{stderr}");
-    assert!(stderr.contains("interrupted"), "{stderr}");
+    interrupt_and_expect_130(child);
     let info = LogInfo::read(&log).expect("a finished, CRC-valid MCAP");
     assert_eq!(info.metadata["outcome"]["status"], "aborted");
     assert!(info.count("/arm/state") > 0);
@@ -352,7 +344,7 @@ fn ctrl_c_stops_an_unlogged_run_and_still_writes_its_summary() {
             "--summary",
             "s.json",
             "--set",
-            "duration=3000",
+            "duration=600",
         ])
         .current_dir(dir.path())
         .stderr(Stdio::piped())
@@ -361,7 +353,18 @@ fn ctrl_c_stops_an_unlogged_run_and_still_writes_its_summary() {
     // 600 s simulated takes about a minute in this build: interrupt it after validation
     // (well under a second) and some simulation.
     std::thread::sleep(std::time::Duration::from_millis(3000));
-    let kill = Command::new("kill")
+    interrupt_and_expect_130(child);
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.json")).unwrap()).unwrap();
+    assert_eq!(summary["outcome"]["status"], "aborted", "{summary}");
+    let t = summary["metrics"]["simulated_time"].as_f64().unwrap();
+    assert!(t > 0.0 && t < 600.0, "stopped at {t} s");
+    assert!(summary["log"].is_null());
+}
+
+/// Send SIGINT to `child` and check it exits 130 saying it was interrupted.
+fn interrupt_and_expect_130(child: std::process::Child) {
+    let kill = std::process::Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()
         .unwrap();
@@ -370,10 +373,4 @@ fn ctrl_c_stops_an_unlogged_run_and_still_writes_its_summary() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("interrupted"), "{stderr}");
-    let summary: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(dir.path().join("s.json")).unwrap()).unwrap();
-    assert_eq!(summary["outcome"]["status"], "aborted", "{summary}");
-    let t = summary["metrics"]["simulated_time"].as_f64().unwrap();
-    assert!(t > 0.0 && t < 600.0, "stopped at {t} s");
-    assert!(summary["log"].is_null());
 }
