@@ -54,7 +54,7 @@ pub trait RunObserver {
     }
     /// Every [`PROGRESS_EVERY`] control samples of a run that logs nothing (so an observer
     /// can still show progress or stop the run, e.g. on Ctrl-C), at simulated time `t` (s).
-    /// An error stops the run as [`Outcome::Aborted`](crate::outcome::Outcome::Aborted).
+    /// An error stops the run as [`Outcome::Aborted`].
     fn on_progress(&mut self, _t: f64) -> Result<(), SimError> {
         Ok(())
     }
