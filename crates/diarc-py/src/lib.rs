@@ -23,6 +23,7 @@ pub mod controller;
 pub mod convert;
 pub mod dynamics;
 pub mod errors;
+pub mod interrupt;
 pub mod mcap_io;
 pub mod model;
 pub mod payload;

@@ -5,7 +5,7 @@
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use diarc_core::{JointVector, ParamVector};
-use diarc_sim::{Metrics, Outcome, Record, RunResult, Scenario, SimError, Simulation};
+use diarc_sim::{Metrics, Outcome, Record, RunObserver, RunResult, Scenario, SimError, Simulation};
 use numpy::IntoPyArray;
 use numpy::ndarray::{Array1, Array2};
 use pyo3::prelude::*;
@@ -13,6 +13,7 @@ use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyType};
 
 use crate::errors::{panic_error, panic_message, sim_error};
+use crate::interrupt::PythonInterrupt;
 use crate::mcap_io::RunData;
 use crate::scenario::{resolve, to_dict};
 
@@ -184,11 +185,15 @@ struct Handed {
     outcome: String,
 }
 
-/// Build the simulation and run it to the end; catches panics (a diarc bug) as errors.
-pub(crate) fn simulate(scenario: Scenario) -> Result<Result<Finished, SimError>, String> {
+/// Build the simulation and run it to the end, observed by `observer`; catches panics (a
+/// diarc bug) as errors.
+pub(crate) fn simulate(
+    scenario: Scenario,
+    observer: &mut dyn RunObserver,
+) -> Result<Result<Finished, SimError>, String> {
     catch_unwind(AssertUnwindSafe(move || {
         let sim = Simulation::new(scenario)?;
-        let run = sim.run_scenario(&mut ())?;
+        let run = sim.run_scenario(observer)?;
         Ok(Finished::new(sim.scenario().clone(), run))
     }))
     .map_err(|payload| panic_message(payload.as_ref()))
@@ -231,7 +236,12 @@ pub(crate) fn run<'py>(
     settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let scenario = resolve(scenario, overrides, settings)?;
-    match py.detach(move || simulate(scenario)) {
+    let mut interrupt = PythonInterrupt::new();
+    let outcome = py.detach(|| simulate(scenario, &mut interrupt));
+    if let Some(e) = interrupt.raised {
+        return Err(e);
+    }
+    match outcome {
         Ok(Ok(finished)) => to_result(py, finished),
         Ok(Err(e)) => Err(sim_error(py, &e)),
         Err(panic) => Err(panic_error(&panic)),

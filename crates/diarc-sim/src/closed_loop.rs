@@ -205,8 +205,7 @@ impl Simulation {
                     break 'run;
                 }
             }
-            if !s.logging.enabled
-                && k % PROGRESS_EVERY == 0
+            if k % PROGRESS_EVERY == 0
                 && let Err(e) = observer.on_progress(t)
             {
                 outcome = Outcome::Aborted {

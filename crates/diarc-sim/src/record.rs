@@ -42,7 +42,7 @@ pub struct Sample {
 ///
 /// `on_sample` is called at every logged sample (after decimation); an error stops the run,
 /// which then finishes normally with what was recorded (and `on_finish` is still called).
-/// Control samples between two [`RunObserver::on_progress`] calls of an unlogged run.
+/// Control samples between two [`RunObserver::on_progress`] calls.
 pub const PROGRESS_EVERY: u64 = 64;
 
 pub trait RunObserver {
@@ -52,8 +52,9 @@ pub trait RunObserver {
     fn on_sample(&mut self, _sample: &Sample) -> Result<(), SimError> {
         Ok(())
     }
-    /// Every [`PROGRESS_EVERY`] control samples of a run that logs nothing (so an observer
-    /// can still show progress or stop the run, e.g. on Ctrl-C), at simulated time `t` (s).
+    /// Every [`PROGRESS_EVERY`] control samples, logged or not (so an observer can show
+    /// progress or stop the run, e.g. on Ctrl-C, however the run is logged), at simulated
+    /// time `t` (s).
     /// An error stops the run as [`Outcome::Aborted`].
     fn on_progress(&mut self, _t: f64) -> Result<(), SimError> {
         Ok(())

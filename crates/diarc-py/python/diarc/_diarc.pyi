@@ -375,7 +375,9 @@ def run(
     """Run a scenario to its end (the plant by RK4, the controller sampled with zero-order hold).
 
     The GIL is released for the whole run, so runs in several Python threads proceed in
-    parallel; each gives the same result as run alone (bit for bit).
+    parallel; each gives the same result as run alone (bit for bit). Ctrl-C in the main thread
+    still stops a run: it checks Python's signals every 50 ms of wall time and raises the
+    ``KeyboardInterrupt`` (the partial run is discarded).
 
     Parameters
     ----------

@@ -103,7 +103,10 @@ impl RunObserver for CliObserver {
         if self.stop.load(Ordering::Relaxed) {
             return Err(SimError::Observer(INTERRUPTED.to_string()));
         }
-        self.progress(t);
+        if self.logger.is_none() {
+            // A logged run drives the bar from its samples.
+            self.progress(t);
+        }
         Ok(())
     }
 
