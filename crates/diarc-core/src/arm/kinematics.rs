@@ -254,28 +254,33 @@ pub(crate) fn velocity_kinematics<T: Scalar>(
         origin_rate[j] =
             origin_rate[j - 1] + omega[j - 1].cross(&(kin.origin[j] - kin.origin[j - 1]));
     }
-    let point = |p: &Vector3<T>, carrier: usize| {
+    // Each point's Jacobian and its rate are written in place (zero columns beyond `carrier`
+    // stay zero), not returned: for dual numbers a returned pair is a 288-byte copy.
+    let point = |p: &Vector3<T>, carrier: usize, jac: &mut Matrix3<T>, jac_dot: &mut Matrix3<T>| {
         let p_dot = origin_rate[carrier] + omega[carrier].cross(&(p - kin.origin[carrier]));
-        let (mut jac, mut jac_dot) = (Matrix3::zeros(), Matrix3::zeros());
         for j in 0..=carrier {
             let r = p - kin.origin[j];
             jac.set_column(j, &kin.axis[j].cross(&r));
             let col = axis_rate[j].cross(&r) + kin.axis[j].cross(&(p_dot - origin_rate[j]));
             jac_dot.set_column(j, &col);
         }
-        (jac, jac_dot)
     };
-    let (mut jv, mut jv_dot) = ([Matrix3::zeros(); 3], [Matrix3::zeros(); 3]);
-    for i in 0..3 {
-        (jv[i], jv_dot[i]) = point(&kin.com[i], i);
-    }
-    let (jp, jp_dot) = point(&kin.payload, model.payload.joint);
-    VelocityKinematics {
+    let mut out = VelocityKinematics {
         omega,
         axis_rate,
-        jv,
-        jv_dot,
-        jp,
-        jp_dot,
+        jv: [Matrix3::zeros(); 3],
+        jv_dot: [Matrix3::zeros(); 3],
+        jp: Matrix3::zeros(),
+        jp_dot: Matrix3::zeros(),
+    };
+    for i in 0..3 {
+        point(&kin.com[i], i, &mut out.jv[i], &mut out.jv_dot[i]);
     }
+    point(
+        &kin.payload,
+        model.payload.joint,
+        &mut out.jp,
+        &mut out.jp_dot,
+    );
+    out
 }
