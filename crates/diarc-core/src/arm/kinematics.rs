@@ -88,20 +88,22 @@ fn chain_kinematics<T: Scalar, const INERTIA: bool>(
     model: &ArmModel,
     trig: &JointTrig<T>,
 ) -> ArmKinematics<T> {
-    if model.frames_current() {
-        chain_walk::<T, INERTIA>(model, &model.frames, trig)
+    // One call of the walk in either case, so its result is built in place (two calls, one
+    // per branch, made the compiler copy the 672-byte f64 result out).
+    let fresh;
+    let frames = if model.frames_current() {
+        &model.frames
     } else {
-        stale_chain_kinematics::<T, INERTIA>(model, trig)
-    }
+        fresh = stale_frames(model);
+        &fresh
+    };
+    chain_walk::<T, INERTIA>(model, frames, trig)
 }
 
 #[cold]
 #[inline(never)]
-fn stale_chain_kinematics<T: Scalar, const INERTIA: bool>(
-    model: &ArmModel,
-    trig: &JointTrig<T>,
-) -> ArmKinematics<T> {
-    chain_walk::<T, INERTIA>(model, &JointFrame::for_joints(&model.joints), trig)
+fn stale_frames(model: &ArmModel) -> [JointFrame; 3] {
+    JointFrame::for_joints(&model.joints)
 }
 
 /// The chain walk. Each joint's rotation relative to its parent is
