@@ -56,7 +56,9 @@ def test_partial_reads_a_prefix_of_the_complete_run(killed_log):
     assert r.outcome_details["time"] == r.t[-1]
     assert r.summary["truncated"] is True
     assert r.summary["samples"] == len(r)
-    assert 0 < r.summary["ignored_bytes"] < killed_log.stat().st_size
+    # The kill can land inside the chunk being written or right at a record boundary (the new
+    # chunk still in the writer's buffers): 0 or more bytes after the last complete record.
+    assert 0 <= r.summary["ignored_bytes"] < killed_log.stat().st_size
     assert r.scenario["duration"] == DURATION
     full = diarc.run(duration=DURATION)
     assert len(r) < len(full)
@@ -76,14 +78,17 @@ def test_the_python_mcap_reader_yields_the_same_records(killed_log):
     records = stream_reader.StreamReader(str(killed_log), validate_crcs=True).records
     channels, times = {}, []
     # The unfinished chunk's placeholder length exceeds the record size limit (an McapError); a
-    # file cut inside a record's 9-byte opening would end in a short read instead.
-    with pytest.raises((exceptions.McapError, struct.error)):
+    # file cut inside a record's 9-byte opening ends in a short read instead, and a file that
+    # ends right at a record boundary (killed between chunks) just ends.
+    try:
         for record in records:
             name = type(record).__name__
             if name == "Channel":
                 channels[record.id] = record.topic
             elif name == "Message" and channels.get(record.channel_id) == "/arm/state":
                 times.append(json.loads(record.data)["t"])
+    except (exceptions.McapError, struct.error):
+        pass
     r = diarc.read_mcap(killed_log, partial=True)
     assert len(times) == len(r)
     np.testing.assert_array_equal(np.array(times), r.t)

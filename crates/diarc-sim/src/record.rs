@@ -38,13 +38,13 @@ pub struct Sample {
     pub diagnostics: ControlDiagnostics,
 }
 
+/// Control samples between two [`RunObserver::on_progress`] calls.
+pub const PROGRESS_EVERY: u64 = 64;
+
 /// Receives a run as it goes (e.g. a log writer streaming to disk).
 ///
 /// `on_sample` is called at every logged sample (after decimation); an error stops the run,
 /// which then finishes normally with what was recorded (and `on_finish` is still called).
-/// Control samples between two [`RunObserver::on_progress`] calls.
-pub const PROGRESS_EVERY: u64 = 64;
-
 pub trait RunObserver {
     /// Before the first sample.
     fn on_start(&mut self, _scenario: &Scenario) {}

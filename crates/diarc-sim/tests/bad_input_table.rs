@@ -134,17 +134,22 @@ fn fields() -> Vec<(Scenario, String)> {
 }
 
 /// Whether the error `e` for the `--set` text `value` shows the value (as Rust prints it:
-/// `NaN`, `inf`, `-inf`, `-1`, `0`) and what is allowed (`allowed ...` / `expected ...`).
+/// `NaN`, `inf`, `-inf`, `-1`, `0`) where a value goes, right after the first ` = ` of
+/// `field = value ...` or quoted by serde (`` `-1` ``), and what is allowed (`allowed ...` /
+/// `expected ...`).
 fn says_value_and_allowed(e: &str, value: &str) -> bool {
     let shown = match value {
         "nan" => "NaN",
         other => other,
     };
-    // The value as a token: not the `0` of `0.35` or the `1` of `-1.4`.
-    let token = e
-        .split(|c: char| c.is_whitespace() || ",;:()[]=`".contains(c))
-        .any(|w| w == shown || w.trim_end_matches('.') == shown);
-    token && (e.contains("allowed") || e.contains("expected"))
+    let after_equals = e.split_once(" = ").is_some_and(|(_, rest)| {
+        let token = rest
+            .split(|c: char| c.is_whitespace() || ",;:()".contains(c))
+            .next();
+        token.is_some_and(|t| t == shown || t.parse::<f64>().is_ok_and(|x| x.to_string() == shown))
+    });
+    let quoted = e.contains(&format!("`{shown}`"));
+    (after_equals || quoted) && (e.contains("allowed") || e.contains("expected"))
 }
 
 /// What a bad value did: `Ok(())` accepted (scenario and simulation built), `Err(message)`.

@@ -43,6 +43,8 @@ pub struct CliObserver {
     duration: f64,
     bar: Option<ProgressBar>,
     samples: u64,
+    /// Whether the run records samples (then they drive the bar, else the progress calls).
+    records_samples: bool,
 }
 
 impl CliObserver {
@@ -56,12 +58,14 @@ impl CliObserver {
             duration: 0.0,
             bar: None,
             samples: 0,
+            records_samples: true,
         }
     }
 
-    fn progress(&mut self, t: f64) {
+    /// Update the bar at simulated time `t` (s) on every `every`-th call.
+    fn progress(&mut self, t: f64, every: u64) {
         self.samples += 1;
-        if !self.show_progress || !self.samples.is_multiple_of(64) {
+        if !self.show_progress || !self.samples.is_multiple_of(every) {
             return;
         }
         if self.bar.is_none() && self.started.elapsed() >= PROGRESS_AFTER {
@@ -82,6 +86,7 @@ impl CliObserver {
 impl RunObserver for CliObserver {
     fn on_start(&mut self, scenario: &Scenario) {
         self.duration = scenario.duration;
+        self.records_samples = scenario.logging.enabled;
         self.started = Instant::now();
         if let Some(l) = &mut self.logger {
             l.on_start(scenario);
@@ -95,7 +100,7 @@ impl RunObserver for CliObserver {
         if self.stop.load(Ordering::Relaxed) {
             return Err(SimError::Observer(INTERRUPTED.to_string()));
         }
-        self.progress(sample.t);
+        self.progress(sample.t, 64);
         Ok(())
     }
 
@@ -103,9 +108,10 @@ impl RunObserver for CliObserver {
         if self.stop.load(Ordering::Relaxed) {
             return Err(SimError::Observer(INTERRUPTED.to_string()));
         }
-        if self.logger.is_none() {
-            // A logged run drives the bar from its samples.
-            self.progress(t);
+        if !self.records_samples {
+            // A recording run drives the bar from its samples; these calls are already 64
+            // control samples apart.
+            self.progress(t, 1);
         }
         Ok(())
     }
