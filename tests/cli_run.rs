@@ -374,3 +374,17 @@ fn interrupt_and_expect_130(child: std::process::Child) {
     assert_eq!(out.status.code(), Some(130), "{stderr}");
     assert!(stderr.contains("interrupted"), "{stderr}");
 }
+
+#[test]
+fn inspect_urdf_prints_the_attached_arm() {
+    let (dir, out) = diarc(&["run", "-q", "--set", "duration=0.05", "--out", "u.mcap"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let out = diarc_in(dir.path(), &["inspect", "--urdf", "u.mcap"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    assert_eq!(out.stdout, diarc::core::arm::DEFAULT_ARM_URDF);
+    // What it prints loads as the run's arm.
+    let arm = diarc::core::arm::ArmModel::from_urdf_str(&out.stdout, "stick_tip").unwrap();
+    assert_eq!(arm, diarc::core::arm::ArmModel::default_arm());
+    let out = diarc_in(dir.path(), &["inspect", "--urdf", "--scenario", "u.mcap"]);
+    assert_eq!(out.code, 2, "--urdf and --scenario conflict");
+}

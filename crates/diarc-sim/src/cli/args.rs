@@ -37,8 +37,11 @@ pub enum Command {
         #[arg(long)]
         partial: bool,
         /// Print the embedded scenario as TOML instead (`diarc run -s` it to reproduce the run).
-        #[arg(long)]
+        #[arg(long, conflicts_with = "urdf")]
         scenario: bool,
+        /// Print the attached URDF instead (the run's arm: for Foxglove's URDF layer, or RViz).
+        #[arg(long)]
+        urdf: bool,
     },
 }
 

@@ -1,5 +1,6 @@
 //! `diarc inspect FILE`: what a log holds, read with chunk CRC validation; `--partial` also
-//! reads an unfinished log (a killed run), `--scenario` prints the embedded scenario TOML.
+//! reads an unfinished log (a killed run), `--scenario` prints the embedded scenario TOML,
+//! `--urdf` the attached URDF.
 
 use std::path::Path;
 
@@ -10,8 +11,8 @@ use crate::log::read::LogInfo;
 
 /// Print the channels, counts, duration, embedded scenario, outcome and attachments; with
 /// `partial` an unfinished file is read up to its last complete record; with `scenario` only
-/// the embedded scenario's TOML is printed.
-pub fn inspect(path: &Path, partial: bool, scenario: bool) -> Result<u8, CliError> {
+/// the embedded scenario's TOML is printed, with `urdf` only the attached URDF.
+pub fn inspect(path: &Path, partial: bool, scenario: bool, urdf: bool) -> Result<u8, CliError> {
     let info = if partial {
         LogInfo::read_partial(path)?
     } else {
@@ -26,6 +27,13 @@ pub fn inspect(path: &Path, partial: bool, scenario: bool) -> Result<u8, CliErro
                 CliError::bad_input(format!("{}: no embedded scenario", path.display()))
             })?;
         print!("{toml}");
+        return Ok(0);
+    }
+    if urdf {
+        let xml = info.urdf.as_deref().ok_or_else(|| {
+            CliError::bad_input(format!("{}: no URDF attachment", path.display()))
+        })?;
+        print!("{xml}");
         return Ok(0);
     }
     println!("{}: MCAP written by {}", path.display(), info.library);

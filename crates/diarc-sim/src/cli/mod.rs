@@ -145,7 +145,8 @@ pub fn execute(cli: Cli) -> Result<u8, CliError> {
             file,
             partial,
             scenario,
-        }) => inspect::inspect(&file, partial, scenario),
+            urdf,
+        }) => inspect::inspect(&file, partial, scenario, urdf),
     }
 }
 

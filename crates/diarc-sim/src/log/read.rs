@@ -38,6 +38,8 @@ pub struct LogInfo {
     pub metadata: BTreeMap<String, BTreeMap<String, String>>,
     /// Attachments: name, media type and size (bytes).
     pub attachments: Vec<(String, String, usize)>,
+    /// The text of the first XML attachment: the URDF of the run's arm.
+    pub urdf: Option<String>,
     /// Chunks, from the summary's statistics (`None` for a finished file without one); for an
     /// unfinished file read with `partial`, the complete chunks.
     pub chunks: Option<u32>,
@@ -123,6 +125,9 @@ impl LogInfo {
                     info.metadata.insert(m.name, m.metadata);
                 }
                 Record::Attachment { header, data, .. } => {
+                    if info.urdf.is_none() && header.media_type == "application/xml" {
+                        info.urdf = Some(String::from_utf8_lossy(&data).into_owned());
+                    }
                     info.attachments
                         .push((header.name, header.media_type, data.len()));
                 }
