@@ -108,21 +108,26 @@ impl Scenario {
             }
         }
         // Then the cylinders, where the run goes (inside the joint ranges by now).
-        let q0 = self.initial_q();
         for (path, h) in &models {
-            check_moment_arms(path, h, arm, &[q0[0], q0[1], q0[2]], 0.0)?;
-            for k in 0..=self.control_steps() {
-                let t = k as f64 * ts;
-                let qd = self.trajectory.reference(t).qd;
-                check_moment_arms(path, h, arm, &[qd[0], qd[1], qd[2]], t)?;
-            }
+            self.along_run(|q, t| check_moment_arms(path, h, arm, q, t))?;
         }
         // The plant's rods (the controller model's strokes bound nothing physical).
-        check_strokes(&self.hydraulics, arm, &[q0[0], q0[1], q0[2]], 0.0)?;
+        self.along_run(|q, t| check_strokes(&self.hydraulics, arm, q, t))
+    }
+
+    /// Run `check` at the initial angles (t = 0) and at `qd(t)` of every control sample
+    /// `t = k Ts`, `k = 0 ..= N` (rad, s), stopping at its first error.
+    fn along_run(
+        &self,
+        mut check: impl FnMut(&[f64; 3], f64) -> Result<(), ModelError>,
+    ) -> Result<(), ModelError> {
+        let q0 = self.initial_q();
+        check(&[q0[0], q0[1], q0[2]], 0.0)?;
+        let ts = self.control_period();
         for k in 0..=self.control_steps() {
             let t = k as f64 * ts;
             let qd = self.trajectory.reference(t).qd;
-            check_strokes(&self.hydraulics, arm, &[qd[0], qd[1], qd[2]], t)?;
+            check(&[qd[0], qd[1], qd[2]], t)?;
         }
         Ok(())
     }
