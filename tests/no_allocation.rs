@@ -1,8 +1,14 @@
 //! Zero heap allocations on the control step and the plant derivative, counted by a global
 //! allocator of this test binary (its own process, so nothing else counts).
 
-use ::diarc::core::control::ControllerKind;
+use ::diarc::core::arm::{ArmModel, DEFAULT_ARM_URDF};
+use ::diarc::core::control::{
+    Controller, ControllerKind, ControllerSettings, Measurement, Reference,
+};
+use ::diarc::core::hydraulics::HydraulicParams;
+use ::diarc::core::sizes::{Joints, ParamSize};
 use ::diarc::sim::testing::BareLoop;
+use nalgebra::SVector;
 
 #[path = "common/counting_allocator.rs"]
 mod counting_allocator;
@@ -35,6 +41,98 @@ fn control_step_and_plant_derivative_do_not_allocate() {
     for kind in ControllerKind::ALL {
         let n = closed_loop_allocations(kind, 100, 10_000);
         assert_eq!(n, 0, "{kind:?}: {n} allocations over 10,000 steps");
+    }
+}
+
+/// Every controller kind of an `N`-joint arm, stepped `steps` times (after 100 warm-up steps)
+/// on measurements that move every sample (rates, pressures and a reference drifting from
+/// `q`, rad), with the allocations counted meanwhile.
+fn controller_step_allocations<const N: usize, const P: usize>(
+    arm: &ArmModel<N>,
+    hydraulics: &HydraulicParams<N>,
+    q: SVector<f64, N>,
+    steps: usize,
+) -> Vec<(ControllerKind, u64)>
+where
+    Joints<N>: ParamSize<P>,
+{
+    let mut counts = Vec::new();
+    for kind in ControllerKind::ALL {
+        let settings = ControllerSettings::<N, P> {
+            kind,
+            ..ControllerSettings::for_joints()
+        };
+        let mut ctrl = settings.build(arm, hydraulics).unwrap();
+        let sample = |k: usize| {
+            let s = (k as f64 * 1e-3).sin();
+            let m = Measurement {
+                q: q.add_scalar(0.01 * s),
+                q_dot: SVector::repeat(0.05 * s),
+                p_cap: SVector::repeat(2.0e6 + 1.0e5 * s),
+                p_rod: SVector::repeat(1.5e6 - 1.0e5 * s),
+            };
+            (m, Reference::at_rest(q.add_scalar(0.02 * s)))
+        };
+        for k in 0..100 {
+            let (m, r) = sample(k);
+            ctrl.step(&m, &r, k as f64 * 1e-3);
+        }
+        let before = allocations();
+        let mut finite = true;
+        for k in 100..100 + steps {
+            let (m, r) = sample(k);
+            let out = ctrl.step(&m, &r, k as f64 * 1e-3);
+            finite &= out.command.iter().all(|u| u.is_finite());
+        }
+        counts.push((kind, allocations() - before));
+        assert!(finite, "N = {N}, {kind:?}: a non-finite command");
+    }
+    counts
+}
+
+/// The default arm with its swing joint fixed: a 2-joint boom and stick, on the default
+/// boom and stick cylinders.
+fn boom_and_stick() -> (ArmModel<2>, HydraulicParams<2>) {
+    let urdf = DEFAULT_ARM_URDF.replace(
+        r#"<joint name="swing" type="revolute">"#,
+        r#"<joint name="swing" type="fixed">"#,
+    );
+    let arm = ArmModel::<2>::from_urdf_str(&urdf, "stick_tip").unwrap();
+    let d = HydraulicParams::default_arm();
+    let hydraulics = HydraulicParams {
+        supply_pressure: d.supply_pressure,
+        return_pressure: d.return_pressure,
+        bulk_modulus: d.bulk_modulus,
+        input_saturation: d.input_saturation,
+        cylinders: [d.cylinders[1], d.cylinders[2]],
+        numerics: d.numerics,
+    };
+    hydraulics.validate_named(&arm.joint_names()).unwrap();
+    (arm, hydraulics)
+}
+
+#[test]
+fn control_step_does_not_allocate_for_two_three_and_four_joints() {
+    let (arm2, h2) = boom_and_stick();
+    let two = controller_step_allocations::<2, _>(&arm2, &h2, SVector::from([0.35, -1.4]), 2_000);
+    let three = controller_step_allocations::<3, _>(
+        &ArmModel::default_arm(),
+        &HydraulicParams::default_arm(),
+        SVector::from([0.0, 0.35, -1.4]),
+        2_000,
+    );
+    let excavator = ArmModel::<4>::excavator();
+    let mid = (excavator.lower_limits() + excavator.upper_limits()) * 0.5;
+    let four = controller_step_allocations::<4, _>(
+        &excavator,
+        &HydraulicParams::<4>::excavator(),
+        mid,
+        2_000,
+    );
+    for (n, counts) in [(2, two), (3, three), (4, four)] {
+        for (kind, count) in counts {
+            assert_eq!(count, 0, "N = {n}, {kind:?}: {count} allocations over 2,000 steps");
+        }
     }
 }
 

@@ -4,24 +4,28 @@
 //! A step cannot fail: it returns the valve command and its health as data. Non-finite input
 //! gives a closed valve (`u = 0`) and the `non_finite_input` flag, and leaves the controller's
 //! internal state untouched.
+//!
+//! Sized by the joint count `N` and the parameter count `P = N + 1` (`theta = [mL, Tn_1..Tn_N]`),
+//! 3 and 4 by default (the paper's arm).
+
+use nalgebra::SVector;
 
 use super::trajectory::Reference;
-use crate::{JointVector, ParamVector};
 
-/// What a controller measures at each sample (no acceleration measurement).
+/// What a controller measures at each sample (no acceleration measurement), for `N` joints.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Measurement {
+pub struct Measurement<const N: usize = 3> {
     /// Joint angles `q` (rad).
-    pub q: JointVector,
+    pub q: SVector<f64, N>,
     /// Joint rates `q'` (rad/s).
-    pub q_dot: JointVector,
+    pub q_dot: SVector<f64, N>,
     /// Cap-chamber pressures `P1` (Pa).
-    pub p_cap: JointVector,
+    pub p_cap: SVector<f64, N>,
     /// Rod-chamber pressures `P2` (Pa).
-    pub p_rod: JointVector,
+    pub p_rod: SVector<f64, N>,
 }
 
-impl Measurement {
+impl<const N: usize> Measurement<N> {
     /// Whether every entry is finite.
     pub fn is_finite(&self) -> bool {
         [self.q, self.q_dot, self.p_cap, self.p_rod]
@@ -30,29 +34,30 @@ impl Measurement {
     }
 }
 
-/// Internal signals of one control step (zero where a controller has no such signal).
+/// Internal signals of one control step (zero where a controller has no such signal), for `N`
+/// joints and `P = N + 1` parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ControlDiagnostics {
+pub struct ControlDiagnostics<const N: usize = 3, const P: usize = 4> {
     /// Tracking error `z1 = q - qd` (rad).
-    pub z1: JointVector,
+    pub z1: SVector<f64, N>,
     /// `z2 = q' - qr'` (rad/s), (13).
-    pub z2: JointVector,
+    pub z2: SVector<f64, N>,
     /// `z3 = PL - PLd` (N), the pressure-force error.
-    pub z3: JointVector,
+    pub z3: SVector<f64, N>,
     /// Desired load force `PLd` (N), (14).
-    pub pld: JointVector,
+    pub pld: SVector<f64, N>,
     /// Robust part `PLds` of `PLd` (N).
-    pub pld_robust: JointVector,
+    pub pld_robust: SVector<f64, N>,
     /// Desired load flow `QLd` (m^2/s, flow over volume times area), (29).
-    pub qld: JointVector,
+    pub qld: SVector<f64, N>,
     /// Robust part `QLds` of `QLd` (m^2/s).
-    pub qld_robust: JointVector,
+    pub qld_robust: SVector<f64, N>,
     /// Valve command before saturation (V).
-    pub command_unsaturated: JointVector,
+    pub command_unsaturated: SVector<f64, N>,
     /// Parameter estimate `theta^ = [mL (kg), Tn (N m)]` in use this step.
-    pub theta_hat: ParamVector,
+    pub theta_hat: SVector<f64, P>,
     /// Its rate `theta^'` (kg/s, N m/s).
-    pub theta_hat_rate: ParamVector,
+    pub theta_hat_rate: SVector<f64, P>,
     /// Smallest eigenvalue of the adaptation gain / covariance (normalised units).
     pub gamma_min_eigenvalue: f64,
     /// Largest eigenvalue of the adaptation gain / covariance (normalised units).
@@ -71,25 +76,30 @@ pub struct ControlDiagnostics {
 
 /// The result of one control step.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub struct ControlOutput {
+pub struct ControlOutput<const N: usize = 3, const P: usize = 4> {
     /// Valve command `u` (V), saturated to the valve's range.
-    pub command: JointVector,
+    pub command: SVector<f64, N>,
     /// Internal signals.
-    pub diagnostics: ControlDiagnostics,
+    pub diagnostics: ControlDiagnostics<N, P>,
 }
 
-/// A sampled-data controller of the arm.
-pub trait Controller {
+/// A sampled-data controller of an arm of `N` joints (`P = N + 1` parameters).
+pub trait Controller<const N: usize = 3, const P: usize = 4> {
     /// One control step at time `t` (s), sample period fixed at construction.
-    fn step(&mut self, measurement: &Measurement, reference: &Reference, t: f64) -> ControlOutput;
+    fn step(
+        &mut self,
+        measurement: &Measurement<N>,
+        reference: &Reference<N>,
+        t: f64,
+    ) -> ControlOutput<N, P>;
     /// Return to the initial state (estimates, filters, integrators).
     fn reset(&mut self);
 }
 
 /// The closed-valve output for a non-finite input.
-pub(crate) fn non_finite_output() -> ControlOutput {
+pub(crate) fn non_finite_output<const N: usize, const P: usize>() -> ControlOutput<N, P> {
     ControlOutput {
-        command: JointVector::zeros(),
+        command: SVector::zeros(),
         diagnostics: ControlDiagnostics {
             non_finite_input: true,
             ..Default::default()
@@ -98,7 +108,7 @@ pub(crate) fn non_finite_output() -> ControlOutput {
 }
 
 /// Whether a reference is finite.
-pub(crate) fn reference_is_finite(r: &Reference) -> bool {
+pub(crate) fn reference_is_finite<const N: usize>(r: &Reference<N>) -> bool {
     [r.qd, r.qd_dot, r.qd_ddot, r.qd_dddot]
         .iter()
         .all(|v| v.iter().all(|x| x.is_finite()))

@@ -4,6 +4,7 @@
 //! command of each joint is multiplied by the sign of its moment arm `dxL/dq`, so a positive
 //! error always drives the joint forward (the default stick cylinder extends as `q3` falls).
 
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::interface::{
@@ -11,37 +12,41 @@ use super::interface::{
     reference_is_finite,
 };
 use super::trajectory::Reference;
-use crate::JointVector;
 use crate::error::{ModelError, check_range};
+use crate::sizes::{Joints, ParamSize};
 
-/// PID gains per joint.
+/// PID gains per joint, for `N` joints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct PidGains {
+pub struct PidGains<const N: usize = 3> {
     /// Proportional gain (V/rad).
-    pub kp: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub kp: [f64; N],
     /// Integral gain (V/(rad s)).
-    pub ki: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub ki: [f64; N],
     /// Derivative gain (V s/rad).
-    pub kd: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub kd: [f64; N],
     /// Velocity feedforward (V s/rad): about the inverse of the valve-to-joint-rate gain.
-    pub kff: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub kff: [f64; N],
 }
 
 /// Defaults tuned on paper-constant: higher `kp`/`ki` excite the lowest hydraulic mode
-/// (about 20 rad/s) into a saturated limit cycle.
-impl Default for PidGains {
+/// (about 20 rad/s) into a saturated limit cycle. The same for every joint, at any `N`.
+impl<const N: usize> Default for PidGains<N> {
     fn default() -> Self {
         Self {
-            kp: [40.0; 3],
-            ki: [200.0; 3],
-            kd: [0.0; 3],
-            kff: [5.0, 5.0, 5.0],
+            kp: [40.0; N],
+            ki: [200.0; N],
+            kd: [0.0; N],
+            kff: [5.0; N],
         }
     }
 }
 
-impl PidGains {
+impl<const N: usize> PidGains<N> {
     /// Check the gains (finite, non-negative); errors name `path.field[i]`.
     pub fn validate(&self, path: &str) -> Result<(), ModelError> {
         for (name, v) in [
@@ -58,43 +63,52 @@ impl PidGains {
     }
 }
 
-/// The per-joint PID controller.
+/// The per-joint PID controller of an arm of `N` joints.
 #[derive(Debug, Clone)]
-pub struct PidController {
-    gains: PidGains,
+pub struct PidController<const N: usize = 3> {
+    gains: PidGains<N>,
     sample_time: f64,
     u_max: f64,
-    direction: JointVector,
-    integral: JointVector,
+    direction: SVector<f64, N>,
+    integral: SVector<f64, N>,
 }
 
-impl PidController {
+impl<const N: usize> PidController<N> {
     /// A PID sampled every `sample_time` (s), saturating at `u_max` (V); `direction[i]` is the
     /// sign (+1 or -1) of joint i's moment arm.
-    pub fn new(gains: PidGains, sample_time: f64, u_max: f64, direction: JointVector) -> Self {
+    pub fn new(
+        gains: PidGains<N>,
+        sample_time: f64,
+        u_max: f64,
+        direction: SVector<f64, N>,
+    ) -> Self {
         Self {
             gains,
             sample_time,
             u_max,
             direction,
-            integral: JointVector::zeros(),
+            integral: SVector::zeros(),
         }
     }
 }
 
-impl Controller for PidController {
-    fn step(&mut self, m: &Measurement, r: &Reference, _t: f64) -> ControlOutput {
+/// `P = N + 1`: the PID has no parameter estimate (its `theta_hat` reads zero).
+impl<const N: usize, const P: usize> Controller<N, P> for PidController<N>
+where
+    Joints<N>: ParamSize<P>,
+{
+    fn step(&mut self, m: &Measurement<N>, r: &Reference<N>, _t: f64) -> ControlOutput<N, P> {
         if !m.is_finite() || !reference_is_finite(r) {
             return non_finite_output();
         }
         let g = &self.gains;
         let e = (r.qd - m.q).component_mul(&self.direction);
         let e_dot = (r.qd_dot - m.q_dot).component_mul(&self.direction);
-        let mut raw = JointVector::zeros();
-        let mut command = JointVector::zeros();
+        let mut raw = SVector::<f64, N>::zeros();
+        let mut command = SVector::<f64, N>::zeros();
         let mut integral = self.integral;
         let mut saturated = false;
-        for i in 0..3 {
+        for i in 0..N {
             let without_i =
                 g.kp[i] * e[i] + g.kd[i] * e_dot[i] + g.kff[i] * r.qd_dot[i] * self.direction[i];
             let trial = integral[i] + e[i] * self.sample_time;
@@ -126,6 +140,6 @@ impl Controller for PidController {
     }
 
     fn reset(&mut self) {
-        self.integral = JointVector::zeros();
+        self.integral = SVector::zeros();
     }
 }

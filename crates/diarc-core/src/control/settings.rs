@@ -1,6 +1,8 @@
 //! Controller choice and settings, as one serde section of a scenario (`[controller]`), and the
-//! factory that builds any controller behind the same [`Controller`] interface.
+//! factory that builds any controller behind the same [`Controller`] interface, for an arm of
+//! `N` joints (`P = N + 1` parameters; 3 and 4 by default, the paper's arm).
 
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::diarc::{Adaptation, DiarcController, DiarcGains, GradientSettings};
@@ -12,6 +14,7 @@ use super::trajectory::Reference;
 use crate::arm::ArmModel;
 use crate::error::{ModelError, check_range};
 use crate::hydraulics::HydraulicParams;
+use crate::sizes::{Joints, ParamSize};
 
 /// Which controller runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -57,29 +60,41 @@ impl std::fmt::Display for ControllerKind {
     }
 }
 
-/// Everything that defines a controller (its model of the plant is passed separately).
+/// Everything that defines a controller of an arm of `N` joints (`P = N + 1` parameters; its
+/// model of the plant is passed separately).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ControllerSettings {
+#[serde(deny_unknown_fields, default = "ControllerSettings::for_joints")]
+pub struct ControllerSettings<const N: usize = 3, const P: usize = 4> {
     /// Which controller.
     pub kind: ControllerKind,
     /// Sample period (s): 1 ms by default (1 kHz, inferred from the paper's Fig. 2(f)).
     pub sample_time: f64,
     /// Gains of the backstepping law (diarc, direct_arc, robust).
-    pub gains: DiarcGains,
+    pub gains: DiarcGains<N>,
     /// Least-squares estimator (diarc); its `theta0`, `bounds`, `scale` and `rate_limit` also
     /// serve the gradient law and the fixed estimate of the robust controller.
-    pub estimator: LeastSquaresSettings,
+    pub estimator: LeastSquaresSettings<P>,
     /// Filtered regression (diarc).
-    pub regression: RegressionSettings,
+    pub regression: RegressionSettings<N>,
     /// Gradient adaptation gains (direct_arc).
-    pub gradient: GradientSettings,
+    pub gradient: GradientSettings<P>,
     /// PID gains (pid).
-    pub pid: PidGains,
+    pub pid: PidGains<N>,
 }
 
+/// The paper's arm's defaults ([`ControllerSettings::for_joints`] with `N = 3`). Only this
+/// size implements `Default`, so `ControllerSettings::default()` names the 3-joint settings
+/// without annotations.
 impl Default for ControllerSettings {
     fn default() -> Self {
+        Self::for_joints()
+    }
+}
+
+impl<const N: usize, const P: usize> ControllerSettings<N, P> {
+    /// The default settings for an arm of `N` joints: DIARC at 1 kHz with every section's
+    /// defaults for that size (the paper's gains for `N = 3`; see [`DiarcGains`]).
+    pub fn for_joints() -> Self {
         Self {
             kind: ControllerKind::Diarc,
             sample_time: 1e-3,
@@ -92,7 +107,10 @@ impl Default for ControllerSettings {
     }
 }
 
-impl ControllerSettings {
+impl<const N: usize, const P: usize> ControllerSettings<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
     /// Check every setting; errors name `controller.<field>`.
     pub fn validate(&self) -> Result<(), ModelError> {
         check_range("controller.sample_time", self.sample_time, 1e-5, 0.1)?;
@@ -107,7 +125,8 @@ impl ControllerSettings {
         self.pid.validate("controller.pid")
     }
 
-    /// Build the controller on its model of the arm and hydraulics.
+    /// Build the controller on its model of the arm and hydraulics (checked against the arm's
+    /// joint names).
     ///
     /// ```
     /// use diarc_core::control::{Controller, ControllerKind, ControllerSettings, Measurement, Reference};
@@ -141,11 +160,11 @@ impl ControllerSettings {
     /// ```
     pub fn build(
         &self,
-        arm: &ArmModel,
-        hydraulics: &HydraulicParams,
-    ) -> Result<AnyController, ModelError> {
+        arm: &ArmModel<N>,
+        hydraulics: &HydraulicParams<N>,
+    ) -> Result<AnyController<N, P>, ModelError> {
         self.validate()?;
-        hydraulics.validate()?;
+        hydraulics.validate_named(&arm.joint_names())?;
         let diarc = |adaptation| {
             DiarcController::new(
                 arm.clone(),
@@ -170,7 +189,7 @@ impl ControllerSettings {
             })),
             ControllerKind::Pid => {
                 // The sign of each moment arm (constant over the joint range of a sane design).
-                let direction = crate::JointVector::from_fn(|i, _| {
+                let direction = SVector::<f64, N>::from_fn(|i, _| {
                     let mid = 0.5 * (arm.joints[i].lower + arm.joints[i].upper);
                     hydraulics.cylinders[i].geometry.moment_arm(mid).signum()
                 });
@@ -185,20 +204,21 @@ impl ControllerSettings {
     }
 }
 
-/// Any of the controllers, by value (no boxing: the step stays allocation-free).
+/// Any of the controllers of an arm of `N` joints, by value (no boxing: the step stays
+/// allocation-free).
 #[derive(Debug, Clone)]
-pub enum AnyController {
+pub enum AnyController<const N: usize = 3, const P: usize = 4> {
     /// The paper's DIARC.
-    Diarc(DiarcController),
+    Diarc(DiarcController<N, P>),
     /// Direct ARC (gradient adaptation).
-    DirectArc(DiarcController),
+    DirectArc(DiarcController<N, P>),
     /// Deterministic robust control (no adaptation).
-    Robust(DiarcController),
+    Robust(DiarcController<N, P>),
     /// Per-joint PID.
-    Pid(PidController),
+    Pid(PidController<N>),
 }
 
-impl AnyController {
+impl<const N: usize, const P: usize> AnyController<N, P> {
     /// Which kind this is.
     pub fn kind(&self) -> ControllerKind {
         match self {
@@ -210,8 +230,16 @@ impl AnyController {
     }
 }
 
-impl Controller for AnyController {
-    fn step(&mut self, measurement: &Measurement, reference: &Reference, t: f64) -> ControlOutput {
+impl<const N: usize, const P: usize> Controller<N, P> for AnyController<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
+    fn step(
+        &mut self,
+        measurement: &Measurement<N>,
+        reference: &Reference<N>,
+        t: f64,
+    ) -> ControlOutput<N, P> {
         match self {
             Self::Diarc(c) | Self::DirectArc(c) | Self::Robust(c) => {
                 c.step(measurement, reference, t)

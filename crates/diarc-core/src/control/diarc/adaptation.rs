@@ -1,41 +1,47 @@
 //! How the DIARC law obtains `theta^`: the indirect least-squares estimator (34)-(37) of the
 //! paper, the direct gradient law of the ARC baseline (on the overparametrised `beta` (23)), or
-//! no adaptation (deterministic robust).
+//! no adaptation (deterministic robust); for `N` joints and `P = N + 1` parameters.
 
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
-use super::beta::{BetaBox, BetaVector, beta_of_theta, beta_scale, theta_part};
-use crate::ParamVector;
+use super::beta::{
+    BetaBox, BetaVector, adj_degree, beta_len, beta_of_theta, beta_scale, block_start,
+    det_degree, theta_part,
+};
 use crate::control::least_squares::{LeastSquares, LeastSquaresSettings};
 use crate::control::regression::{FilteredRegressor, RegressionInputs};
 use crate::error::{ModelError, check_positive};
+use crate::sizes::{Joints, ParamSize};
 
 /// Gains of the direct (gradient) adaptation of the overparametrised `beta` (23),
 /// `beta^' = Proj(sat(Gamma tau))` with `tau = E phi2^T z2 + phi3^T z3` (17), (31).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct GradientSettings {
-    /// Gains of the entries of `beta` that are `theta` itself, `[mL, Tn1, Tn2, Tn3]`, in
+pub struct GradientSettings<const P: usize = 4> {
+    /// Gains of the entries of `beta` that are `theta` itself, `[mL, Tn1, .., TnN]`, in
     /// physical units (the rate, kg/s or N m/s, per unit of the adaptation function). An entry
-    /// `theta1^k x` of `beta` (x = `mL` or a `Tn_i`, k = 1, 2) carries `x`'s gain times
+    /// `theta1^k x` of `beta` (x = `mL` or a `Tn_i`, k >= 1) carries `x`'s gain times
     /// `s1^(2 k)` (`s1 = estimator.scale[0]`, kg): the same gain in normalised units.
-    pub gamma: [f64; 4],
+    #[serde(with = "crate::control::serde_array")]
+    pub gamma: [f64; P],
 }
 
-impl Default for GradientSettings {
+impl<const P: usize> Default for GradientSettings<P> {
     fn default() -> Self {
         // Swept on paper-constant (docs/controller.md, "The direct-ARC gain sweep"): from 1 down to 1e-8 times this the
         // rate limit (12) acts on (nearly) every sample and the figures do not change; from
         // 1e-9 down to 1e-10 times it the law runs on Gamma tau itself (rate limit on ~1 % of
         // the samples) with max |z1| within 4 % of these; below, tracking degrades. The
         // estimates miss the truth by 70-120 % across the whole sweep.
+        // The same gains for every joint count: 5 for mL, 50 for each Tn_i.
         Self {
-            gamma: [5.0, 50.0, 50.0, 50.0],
+            gamma: std::array::from_fn(|i| if i == 0 { 5.0 } else { 50.0 }),
         }
     }
 }
 
-impl GradientSettings {
+impl<const P: usize> GradientSettings<P> {
     /// Check the gains; errors name `path.gamma[i]`.
     pub fn validate(&self, path: &str) -> Result<(), ModelError> {
         for (i, g) in self.gamma.iter().enumerate() {
@@ -45,7 +51,8 @@ impl GradientSettings {
     }
 }
 
-/// The direct gradient adaptation state: `beta^` and its rate, a diagonal `Gamma`.
+/// The direct gradient adaptation state: `beta^` and its rate, a diagonal `Gamma` (entries past
+/// `beta`'s length zero, their scale 1).
 #[derive(Debug, Clone)]
 pub(crate) struct GradientAdaptation {
     pub gamma: BetaVector,
@@ -58,18 +65,22 @@ pub(crate) struct GradientAdaptation {
 }
 
 impl GradientAdaptation {
-    fn new(settings: &GradientSettings, estimator: &LeastSquaresSettings) -> Self {
+    fn new<const P: usize>(settings: &GradientSettings<P>, estimator: &LeastSquaresSettings<P>) -> Self {
+        let n = P - 1;
         let s1 = estimator.scale[0];
         let g = settings.gamma;
         let mut gamma = BetaVector::zeros();
-        for k in 0..3 {
-            let f = s1.powi(2 * k as i32);
-            gamma[k] = g[0] * f;
-            for i in 0..3 {
-                gamma[3 + 3 * k + i] = g[1 + i] * f;
+        // theta1^(k + 1) carries mL's gain, theta1^m Tn_i Tn_i's, times s1^(2 k) and s1^(2 m).
+        for k in 0..det_degree(n) {
+            gamma[k] = g[0] * s1.powi(2 * k as i32);
+        }
+        for m in 0..=adj_degree(n) {
+            let f = s1.powi(2 * m as i32);
+            for i in 0..n {
+                gamma[block_start(n, m) + i] = g[1 + i] * f;
             }
         }
-        let bounds = BetaBox::from_theta_box(&estimator.bounds);
+        let bounds = BetaBox::from_theta_box(&estimator.bounds.min, &estimator.bounds.max);
         Self {
             gamma,
             beta: bounds.clamp(&beta_of_theta(&estimator.theta0)),
@@ -97,20 +108,23 @@ pub(crate) struct AdaptationReport {
 /// allocation-free struct; only one exists per controller.
 #[allow(clippy::large_enum_variant)]
 #[derive(Debug, Clone)]
-pub(crate) enum Adaptation {
+pub(crate) enum Adaptation<const N: usize = 3, const P: usize = 4> {
     /// Indirect: filtered regression + least squares (35)-(37).
     LeastSquares {
-        regressor: FilteredRegressor,
-        estimator: LeastSquares,
+        regressor: FilteredRegressor<N, P>,
+        estimator: LeastSquares<N, P>,
     },
     /// Direct: gradient of the step-2 Lyapunov function in the overparametrised `beta`.
     Gradient(GradientAdaptation),
     /// None: `theta^` fixed at its initial value.
-    Fixed { theta: ParamVector },
+    Fixed { theta: SVector<f64, P> },
 }
 
-impl Adaptation {
-    pub fn gradient(settings: &GradientSettings, estimator: &LeastSquaresSettings) -> Self {
+impl<const N: usize, const P: usize> Adaptation<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
+    pub fn gradient(settings: &GradientSettings<P>, estimator: &LeastSquaresSettings<P>) -> Self {
         Self::Gradient(GradientAdaptation::new(settings, estimator))
     }
 
@@ -124,13 +138,13 @@ impl Adaptation {
     }
 
     /// Current estimate and its rate.
-    pub fn estimate(&self) -> (ParamVector, ParamVector) {
+    pub fn estimate(&self) -> (SVector<f64, P>, SVector<f64, P>) {
         match self {
             Self::LeastSquares { estimator, .. } => {
                 (estimator.theta_hat(), estimator.theta_hat_rate())
             }
             Self::Gradient(g) => (theta_part(&g.beta), theta_part(&g.rate)),
-            Self::Fixed { theta } => (*theta, ParamVector::zeros()),
+            Self::Fixed { theta } => (*theta, SVector::zeros()),
         }
     }
 
@@ -138,7 +152,7 @@ impl Adaptation {
     /// `Gamma` kept), the `theta` part of direct ARC's `beta` (with the monomials (23) of it),
     /// or the robust law's fixed estimate (taken as given: `static_estimate` returns it inside
     /// the box); the first two clamped to their boxes.
-    pub fn start_at(&mut self, theta: &ParamVector) {
+    pub fn start_at(&mut self, theta: &SVector<f64, P>) {
         match self {
             Self::LeastSquares { estimator, .. } => estimator.restart_at(theta),
             Self::Gradient(g) => {
@@ -150,7 +164,7 @@ impl Adaptation {
     }
 
     /// The indirect update, run before the control law at every sample.
-    pub fn update_indirect(&mut self, inputs: &RegressionInputs, dt: f64) -> AdaptationReport {
+    pub fn update_indirect(&mut self, inputs: &RegressionInputs<N>, dt: f64) -> AdaptationReport {
         match self {
             Self::LeastSquares {
                 regressor,
@@ -182,7 +196,7 @@ impl Adaptation {
                 }
             }
             Self::Gradient(g) => {
-                let e = g.gamma;
+                let e = g.gamma.rows(0, beta_len(N));
                 AdaptationReport {
                     gamma_min_eigenvalue: e.min(),
                     gamma_max_eigenvalue: e.max(),
@@ -201,7 +215,8 @@ impl Adaptation {
     pub fn update_direct(&mut self, tau: &BetaVector, dt: f64, report: &mut AdaptationReport) {
         if let Self::Gradient(g) = self {
             let mut rate = g.gamma.component_mul(tau);
-            let norm = rate.component_div(&g.scale).norm();
+            // The scaled norm over `beta`'s own entries (the others are zero).
+            let norm = rate.component_div(&g.scale).rows(0, beta_len(N)).norm();
             report.rate_limited = norm > g.rate_limit || !norm.is_finite();
             if !norm.is_finite() {
                 // An overflowed adaptation function: hold the estimate (NaN * 0 is NaN).

@@ -1,45 +1,96 @@
-//! The overparametrised vector `beta` of (23) and its box, for the direct-ARC baseline:
-//! `beta = [theta1, theta1^2, theta1^3, theta2, theta1 theta2, theta1^2 theta2]` (12 entries,
-//! `theta1 = mL` in kg, `theta2 = Tn` in N m), the parameters in which the step-2 dynamics
-//! (21)-(22) are linear. DIARC computes `beta` from `theta^`; direct ARC estimates all twelve
-//! entries independently (the method the paper improves on).
+//! The overparametrised vector `beta` of (23) and its box, for the direct-ARC baseline on an
+//! arm of `n` joints: the monomials of `I q''` (21)-(22) in `theta = [theta1, theta2]`
+//! (`theta1 = mL` in kg, `theta2 = Tn` in N m, `n` entries), the parameters in which the
+//! step-2 dynamics are linear:
+//! `beta = [theta1, .., theta1^dI, theta2, theta1 theta2, .., theta1^dA theta2]`
+//! with `dI = min(n, 3)` the degree of `I = |M|` in `mL` and `dA = min(n - 1, 3)` that of
+//! `adj M` ((3)-(4), [`crate::arm::determinant_coefficients`]): `dI + (dA + 1) n` entries, 2, 6,
+//! 12, 19, 23, 27 for n = 1..6 (12 for the paper's arm:
+//! `[theta1, theta1^2, theta1^3, theta2, theta1 theta2, theta1^2 theta2]`). The powers of
+//! `theta1` in `Ct q' + Gt = adjM (C q' + G)` stop at `dI` too: for n >= 4 the top coefficient
+//! `A3` of `adj M` maps the payload's `CL q' + GL = Jp^T (..)` to zero (`ML A3 = 0` is the
+//! vanishing `mL^4` coefficient of `M adjM = |M| I`, so `Jp A3 = 0`).
+//! DIARC computes `beta` from `theta^`; direct ARC estimates all entries independently (the
+//! method the paper improves on). A [`BetaVector`] has the capacity of the largest arm,
+//! [`MAX_BETA`], and the length [`beta_len`] of its own; the entries past it stay zero.
 
 use nalgebra::SVector;
 
-use crate::ParamVector;
-use crate::control::projection::ParamBox;
+use crate::MAX_JOINTS;
 
-/// Number of entries of `beta` (23) for n = 3 joints: 3 powers of `theta1`, then 3 blocks of 3.
-pub(crate) const N_BETA: usize = 12;
+/// Degree `dI = min(n, 3)` of `I = |Mc + mL ML|` in `mL` for `n` joints (a point payload: `ML`
+/// has rank at most 3).
+pub(crate) const fn det_degree(n: usize) -> usize {
+    if n < 3 { n } else { 3 }
+}
 
-/// A vector in `beta` coordinates: `[kg, kg^2, kg^3, N m (3), kg N m (3), kg^2 N m (3)]`.
-pub(crate) type BetaVector = SVector<f64, N_BETA>;
+/// Degree `dA = min(n - 1, 3)` of `adj(Mc + mL ML)` in `mL` for `n >= 1` joints.
+pub(crate) const fn adj_degree(n: usize) -> usize {
+    if n < 4 { n - 1 } else { 3 }
+}
 
-/// `beta(theta)` of (23).
-pub(crate) fn beta_of_theta(theta: &ParamVector) -> BetaVector {
+/// Number of entries of `beta` (23) for `n` joints: `dI` powers of `theta1`, then `dA + 1`
+/// blocks of `n`.
+pub(crate) const fn beta_len(n: usize) -> usize {
+    det_degree(n) + (adj_degree(n) + 1) * n
+}
+
+/// Index in `beta` of block `m` (`theta1^m theta2`, m = 0..=dA) for `n` joints.
+pub(crate) const fn block_start(n: usize, m: usize) -> usize {
+    det_degree(n) + m * n
+}
+
+/// The capacity of a [`BetaVector`]: `beta`'s length for [`MAX_JOINTS`] joints (27 = 3 + 4 * 6).
+pub(crate) const MAX_BETA: usize = beta_len(MAX_JOINTS);
+
+/// A vector in `beta` coordinates: `[kg, .., kg^dI, N m (n), kg N m (n), ..]`, zero past
+/// [`beta_len`].
+pub(crate) type BetaVector = SVector<f64, MAX_BETA>;
+
+/// The joint count of a parameter vector of `P = n + 1` entries.
+const fn joints_of(params: usize) -> usize {
+    params - 1
+}
+
+/// `beta(theta)` of (23) for `theta = [mL (kg), Tn (N m, n entries)]`.
+pub(crate) fn beta_of_theta<const P: usize>(theta: &SVector<f64, P>) -> BetaVector {
+    let n = joints_of(P);
     let m = theta[0];
+    // powers[k] = m^(k + 1), multiplied left to right (m * m * m).
+    let mut powers = [m; 3];
+    for k in 1..3 {
+        powers[k] = powers[k - 1] * m;
+    }
     let mut b = BetaVector::zeros();
-    (b[0], b[1], b[2]) = (m, m * m, m * m * m);
-    for i in 0..3 {
-        b[3 + i] = theta[1 + i];
-        b[6 + i] = m * theta[1 + i];
-        b[9 + i] = m * m * theta[1 + i];
+    for k in 0..det_degree(n) {
+        b[k] = powers[k];
+    }
+    for i in 0..n {
+        let tn = theta[1 + i];
+        b[block_start(n, 0) + i] = tn;
+        for block in 1..=adj_degree(n) {
+            b[block_start(n, block) + i] = powers[block - 1] * tn;
+        }
     }
     b
 }
 
-/// The entries of `beta` that are `theta` itself: `[beta1, beta4, beta5, beta6]` (the
-/// embedding `E^T` with `theta = E^T beta(theta)`).
-pub(crate) fn theta_part(beta: &BetaVector) -> ParamVector {
-    ParamVector::new(beta[0], beta[3], beta[4], beta[5])
+/// The entries of `beta` that are `theta` itself, `theta1` and block 0 (the embedding `E^T`
+/// with `theta = E^T beta(theta)`).
+pub(crate) fn theta_part<const P: usize>(beta: &BetaVector) -> SVector<f64, P> {
+    let n = joints_of(P);
+    SVector::from_fn(|i, _| if i == 0 { beta[0] } else { beta[block_start(n, 0) + i - 1] })
 }
 
 /// `E theta`: a vector in `theta` coordinates placed on `theta`'s entries of `beta` (the others
 /// zero), so that `E phi2^T z2` is step 1's share of the adaptation function.
-pub(crate) fn embed_theta(v: &ParamVector) -> BetaVector {
+pub(crate) fn embed_theta<const P: usize>(v: &SVector<f64, P>) -> BetaVector {
+    let n = joints_of(P);
     let mut b = BetaVector::zeros();
     b[0] = v[0];
-    b.fixed_rows_mut::<3>(3).copy_from(&v.fixed_rows::<3>(1));
+    for i in 0..n {
+        b[block_start(n, 0) + i] = v[1 + i];
+    }
     b
 }
 
@@ -64,32 +115,49 @@ fn product_interval(x: (f64, f64), y: (f64, f64)) -> (f64, f64) {
 
 /// The box of `beta`: the image of the `theta` box under (23), by interval arithmetic
 /// (exact here: each entry is a monomial in independent intervals). For `mL >= 0` every power
-/// `beta1..3 >= 0`, which keeps `I^ = Ic + sum Is_k beta_k >= Ic > 0` (the `Is_k` are
-/// non-negative for the positive semi-definite `ML`).
+/// `beta1..dI >= 0`, which keeps `I^ = Ic + sum Is_k beta_k >= Ic > 0` (the `Is_k` are
+/// non-negative for the positive semi-definite `ML`: `Ic` times the elementary symmetric
+/// polynomials of the eigenvalues of `Mc^-1 ML`). Entries past `beta`'s length are `[0, 0]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct BetaBox {
     pub min: BetaVector,
     pub max: BetaVector,
+    /// The length of `beta` ([`beta_len`]).
+    pub len: usize,
 }
 
 impl BetaBox {
-    pub fn from_theta_box(b: &ParamBox) -> Self {
+    /// From the box `[min, max]` of `theta = [mL (kg), Tn (N m)]` (P = n + 1 entries).
+    pub fn from_theta_box<const P: usize>(
+        theta_min: &SVector<f64, P>,
+        theta_max: &SVector<f64, P>,
+    ) -> Self {
+        let n = joints_of(P);
         let (mut min, mut max) = (BetaVector::zeros(), BetaVector::zeros());
         let mut set = |i: usize, (lo, hi): (f64, f64)| {
             min[i] = lo;
             max[i] = hi;
         };
-        let powers = [1, 2, 3].map(|k| power_interval(b.min[0], b.max[0], k));
-        for (k, p) in powers.iter().enumerate() {
-            set(k, *p);
+        let mut powers = [(0.0, 0.0); 3];
+        for k in 0..det_degree(n) {
+            powers[k] = power_interval(theta_min[0], theta_max[0], k as i32 + 1);
+            set(k, powers[k]);
         }
-        for i in 0..3 {
-            let tn = (b.min[1 + i], b.max[1 + i]);
-            set(3 + i, tn);
-            set(6 + i, product_interval(powers[0], tn));
-            set(9 + i, product_interval(powers[1], tn));
+        for i in 0..n {
+            let tn = (theta_min[1 + i], theta_max[1 + i]);
+            set(block_start(n, 0) + i, tn);
+            for block in 1..=adj_degree(n) {
+                set(
+                    block_start(n, block) + i,
+                    product_interval(powers[block - 1], tn),
+                );
+            }
         }
-        Self { min, max }
+        Self {
+            min,
+            max,
+            len: beta_len(n),
+        }
     }
 
     pub fn clamp(&self, beta: &BetaVector) -> BetaVector {
@@ -101,7 +169,7 @@ impl BetaBox {
     /// `xi - Gamma N (N^T Gamma N)^-1 N^T xi` reduces to exactly that). Returns whether it acted.
     pub fn project(&self, beta: &BetaVector, rate: &mut BetaVector) -> bool {
         let mut active = false;
-        for i in 0..N_BETA {
+        for i in 0..self.len {
             if (beta[i] >= self.max[i] && rate[i] > 0.0)
                 || (beta[i] <= self.min[i] && rate[i] < 0.0)
             {
@@ -114,57 +182,15 @@ impl BetaBox {
 }
 
 /// The scale of `beta` from the scale `D = [s1 (kg), s2 (N m) ...]` of `theta`: each monomial
-/// scaled by the same monomial of the scales, `[s1, s1^2, s1^3, s2, s1 s2, s1^2 s2]`, so that a
-/// normalised `beta` entry is the same monomial of normalised `theta` entries.
-pub(crate) fn beta_scale(scale: &ParamVector) -> BetaVector {
-    beta_of_theta(scale)
+/// scaled by the same monomial of the scales, `[s1, s1^2, s1^3, s2, s1 s2, s1^2 s2]` for the
+/// paper's arm, so that a normalised `beta` entry is the same monomial of normalised `theta`
+/// entries. Entries past `beta`'s length are 1 (so dividing by the scale keeps them zero).
+pub(crate) fn beta_scale<const P: usize>(scale: &SVector<f64, P>) -> BetaVector {
+    let len = beta_len(joints_of(P));
+    let b = beta_of_theta(scale);
+    BetaVector::from_fn(|i, _| if i < len { b[i] } else { 1.0 })
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use proptest::prelude::*;
-
-    proptest! {
-        /// Every `beta(theta)` with `theta` in its box lies in the `beta` box, and the box is
-        /// tight (its corners are reached at corners of the `theta` box).
-        #[test]
-        fn beta_of_the_theta_box_is_in_the_beta_box(
-            t in prop::array::uniform4(0.0..1.0f64),
-            lo in -5.0..5.0f64,
-        ) {
-            let b = ParamBox::new(
-                ParamVector::new(lo.abs(), -60.0, lo - 1.0, -3.0),
-                ParamVector::new(lo.abs() + 50.0, 60.0, lo + 1.0, 40.0),
-            ).unwrap();
-            let theta = ParamVector::from_fn(|i, _| b.min[i] + t[i] * (b.max[i] - b.min[i]));
-            let bb = BetaBox::from_theta_box(&b);
-            let beta = beta_of_theta(&theta);
-            for i in 0..N_BETA {
-                prop_assert!(beta[i] >= bb.min[i] - 1e-9 && beta[i] <= bb.max[i] + 1e-9);
-            }
-            prop_assert_eq!(theta_part(&beta), theta);
-        }
-    }
-
-    #[test]
-    fn box_corners_come_from_theta_corners() {
-        let b = ParamBox::new(
-            ParamVector::new(0.0, -60.0, -60.0, -60.0),
-            ParamVector::new(50.0, 60.0, 60.0, 60.0),
-        )
-        .unwrap();
-        let bb = BetaBox::from_theta_box(&b);
-        let hi = beta_of_theta(&ParamVector::new(50.0, 60.0, 60.0, 60.0));
-        let lo = beta_of_theta(&ParamVector::new(50.0, -60.0, -60.0, -60.0));
-        assert_eq!(bb.max, hi);
-        for i in 0..3 {
-            assert_eq!(bb.min[i], 0.0);
-            assert_eq!(bb.min[6 + i], lo[6 + i]);
-            assert_eq!(bb.min[9 + i], lo[9 + i]);
-        }
-        let mut rate = BetaVector::repeat(1.0);
-        assert!(bb.project(&hi, &mut rate));
-        assert_eq!(rate, BetaVector::zeros());
-    }
-}
+#[path = "beta_tests.rs"]
+mod tests;

@@ -3,9 +3,10 @@
 //!
 //! `z1 = q - qd`, `qr' = qd' - k1 z1`, `z2 = q' - qr'`, `qr'' = qd'' - k1 (q' - qd')`;
 //! `J^T PLd = M^ qr'' + C^ qr' + G^ - theta2^ - dc - K2 z2 - Ks2 z2` with `M^ = Mc + ML theta1^`
-//! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`.
+//! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`; for an arm of `N` joints
+//! (`theta` of `P = N + 1` entries).
 
-use nalgebra::{Matrix3, Vector3, Vector4};
+use nalgebra::{SMatrix, SVector};
 
 use super::gains::DiarcGains;
 use num_dual::Dual64;
@@ -19,30 +20,30 @@ use crate::scalar::Scalar;
 
 /// The arguments `PLd` depends on (each may carry a derivative part).
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct StepOneInputs<T: Scalar> {
+pub(crate) struct StepOneInputs<T: Scalar, const N: usize = 3, const P: usize = 4> {
     /// Joint angles (rad).
-    pub q: Vector3<T>,
+    pub q: SVector<T, N>,
     /// Joint rates (rad/s).
-    pub q_dot: Vector3<T>,
+    pub q_dot: SVector<T, N>,
     /// Parameter estimate `[mL (kg), Tn (N m)]`.
-    pub theta: Vector4<T>,
+    pub theta: SVector<T, P>,
     /// Fast compensation torque (N m).
-    pub dc: Vector3<T>,
+    pub dc: SVector<T, N>,
     /// `qd`, `qd'`, `qd''` (rad, rad/s, rad/s^2).
-    pub qd: Vector3<T>,
-    pub qd_dot: Vector3<T>,
-    pub qd_ddot: Vector3<T>,
+    pub qd: SVector<T, N>,
+    pub qd_dot: SVector<T, N>,
+    pub qd_ddot: SVector<T, N>,
 }
 
 /// What step 1 computes.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct StepOne<T: Scalar> {
-    pub z1: Vector3<T>,
-    pub z2: Vector3<T>,
+pub(crate) struct StepOne<T: Scalar, const N: usize = 3> {
+    pub z1: SVector<T, N>,
+    pub z2: SVector<T, N>,
     /// `PLd` (N).
-    pub pld: Vector3<T>,
+    pub pld: SVector<T, N>,
     /// Its robust part `PLds = -Ks2 z2 / J` (N).
-    pub pld_robust: Vector3<T>,
+    pub pld_robust: SVector<T, N>,
 }
 
 /// Smallest moment arm magnitude the inversion divides by (m/rad): far below the default
@@ -51,16 +52,16 @@ const MIN_MOMENT_ARM: f64 = 1e-3;
 
 /// The moment arms `J` (m/rad) at `q`, kept at least [`MIN_MOMENT_ARM`] in magnitude.
 #[cfg(test)]
-pub(crate) fn guarded_moment_arms<T: Scalar>(
-    geometry: &[CylinderGeometry; 3],
-    q: &Vector3<T>,
-) -> Vector3<T> {
+pub(crate) fn guarded_moment_arms<T: Scalar, const N: usize>(
+    geometry: &[CylinderGeometry; N],
+    q: &SVector<T, N>,
+) -> SVector<T, N> {
     guard_moment_arms(moment_arms(geometry, q))
 }
 
 /// Moment arms `j` (m/rad) kept at least [`MIN_MOMENT_ARM`] in magnitude.
 #[inline(always)]
-pub(crate) fn guard_moment_arms<T: Scalar>(j: Vector3<T>) -> Vector3<T> {
+pub(crate) fn guard_moment_arms<T: Scalar, const N: usize>(j: SVector<T, N>) -> SVector<T, N> {
     j.map(|v| {
         let floor = T::c(MIN_MOMENT_ARM);
         if v.abs() < floor {
@@ -77,28 +78,28 @@ pub(crate) fn guard_moment_arms<T: Scalar>(j: Vector3<T>) -> Vector3<T> {
 /// (`C` is built from the Christoffel symbols, symmetric in their two velocity indices).
 /// `m_hat = M^` (kg m^2) and `c_qr = C^(q, qr')` (kg m^2/s) at `theta1^`, `j` the guarded moment
 /// arms ([`guard_moment_arms`], m/rad).
-pub(crate) fn pld_velocity_jacobian(
-    gains: &DiarcGains,
-    m_hat: &Matrix3<f64>,
-    c_qr: &Matrix3<f64>,
-    j: &Vector3<f64>,
-) -> Matrix3<f64> {
-    let mut jpv = c_qr - m_hat * Matrix3::from_diagonal(&gains.k1.into());
-    for i in 0..3 {
+pub(crate) fn pld_velocity_jacobian<const N: usize>(
+    gains: &DiarcGains<N>,
+    m_hat: &SMatrix<f64, N, N>,
+    c_qr: &SMatrix<f64, N, N>,
+    j: &SVector<f64, N>,
+) -> SMatrix<f64, N, N> {
+    let mut jpv = c_qr - m_hat * SMatrix::from_diagonal(&SVector::<f64, N>::from(gains.k1));
+    for i in 0..N {
         jpv[(i, i)] -= gains.k2[i] + gains.ks2[i];
     }
-    Matrix3::from_fn(|r, c| jpv[(r, c)] / j[r])
+    SMatrix::from_fn(|r, c| jpv[(r, c)] / j[r])
 }
 
 /// Evaluate step 1, (13)-(15) with the robust term of (18), the model at `(q, q')` included
 /// in the pass (the reference the controller's [`step_one_split_seed`] is tested against).
 #[cfg(test)]
-pub(crate) fn step_one<T: Scalar>(
-    arm: &ArmModel,
-    geometry: &[CylinderGeometry; 3],
-    gains: &DiarcGains,
-    x: &StepOneInputs<T>,
-) -> StepOne<T> {
+pub(crate) fn step_one<T: Scalar, const N: usize, const P: usize>(
+    arm: &ArmModel<N>,
+    geometry: &[CylinderGeometry; N],
+    gains: &DiarcGains<N>,
+    x: &StepOneInputs<T, N, P>,
+) -> StepOne<T, N> {
     let split = payload_split(arm, &x.q, &x.q_dot);
     let j = guarded_moment_arms(geometry, &x.q);
     step_one_with_split(gains, x, &split, &j, |qr_dot| {
@@ -113,14 +114,14 @@ pub(crate) fn step_one<T: Scalar>(
 /// own derivative parts are not used. `x.q` must carry `q'` as its derivative part, as
 /// `kin_rate` does, and `moment_arm` (m/rad) is [`guard_moment_arms`] of `J(q)` with its rate
 /// along `q'`. Exactly [`step_one`]'s result along the same seeds (property-tested).
-pub(crate) fn step_one_split_seed(
-    arm: &ArmModel,
-    gains: &DiarcGains,
-    x: &StepOneInputs<Dual64>,
-    split: &PayloadSplit<Dual64>,
-    kin_rate: &ArmKinematics<Dual64>,
-    moment_arm: &Vector3<Dual64>,
-) -> StepOne<Dual64> {
+pub(crate) fn step_one_split_seed<const N: usize, const P: usize>(
+    arm: &ArmModel<N>,
+    gains: &DiarcGains<N>,
+    x: &StepOneInputs<Dual64, N, P>,
+    split: &PayloadSplit<Dual64, N>,
+    kin_rate: &ArmKinematics<Dual64, N>,
+    moment_arm: &SVector<Dual64, N>,
+) -> StepOne<Dual64, N> {
     step_one_with_split(gains, x, split, moment_arm, |qr_dot| {
         coriolis_product(arm, kin_rate, &x.q_dot, qr_dot)
     })
@@ -130,14 +131,14 @@ pub(crate) fn step_one_split_seed(
 /// (m/rad) and `coriolis`, which maps `qr'` (rad/s) to `(Cc(q, q') qr', CL(q, q') qr')`
 /// (N m, N m/kg).
 #[inline(always)]
-fn step_one_with_split<T: Scalar>(
-    gains: &DiarcGains,
-    x: &StepOneInputs<T>,
-    split: &PayloadSplit<T>,
-    j: &Vector3<T>,
-    coriolis: impl Fn(&Vector3<T>) -> (Vector3<T>, Vector3<T>),
-) -> StepOne<T> {
-    let k1 = Vector3::from(gains.k1).map(T::c);
+fn step_one_with_split<T: Scalar, const N: usize, const P: usize>(
+    gains: &DiarcGains<N>,
+    x: &StepOneInputs<T, N, P>,
+    split: &PayloadSplit<T, N>,
+    j: &SVector<T, N>,
+    coriolis: impl Fn(&SVector<T, N>) -> (SVector<T, N>, SVector<T, N>),
+) -> StepOne<T, N> {
+    let k1 = SVector::from(gains.k1).map(T::c);
     let z1 = x.q - x.qd;
     let qr_dot = x.qd_dot - k1.component_mul(&z1);
     let qr_ddot = x.qd_ddot - k1.component_mul(&(x.q_dot - x.qd_dot));
@@ -145,9 +146,9 @@ fn step_one_with_split<T: Scalar>(
     let m = split.mass_matrix(x.theta[0]);
     let (cc_qr, cl_qr) = coriolis(&qr_dot);
     let g = split.gravity(x.theta[0]);
-    let tn = Vector3::new(x.theta[1], x.theta[2], x.theta[3]);
-    let k2 = Vector3::from(gains.k2).map(T::c);
-    let ks2 = Vector3::from(gains.ks2).map(T::c);
+    let tn = SVector::<T, N>::from_fn(|i, _| x.theta[1 + i]);
+    let k2 = SVector::from(gains.k2).map(T::c);
+    let ks2 = SVector::from(gains.ks2).map(T::c);
     let model_torque =
         m * qr_ddot + cc_qr + cl_qr * x.theta[0] + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
@@ -163,8 +164,8 @@ fn step_one_with_split<T: Scalar>(
 
 /// The real parts of a model split evaluated in dual numbers.
 #[inline(always)]
-pub(crate) fn real_split(d: &PayloadSplit<Dual64>) -> PayloadSplit<f64> {
-    let re = |m: &Matrix3<Dual64>| m.map(|x| x.re);
+pub(crate) fn real_split<const N: usize>(d: &PayloadSplit<Dual64, N>) -> PayloadSplit<f64, N> {
+    let re = |m: &SMatrix<Dual64, N, N>| m.map(|x| x.re);
     PayloadSplit {
         mc: re(&d.mc),
         ml: re(&d.ml),

@@ -4,22 +4,29 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::{ModelError, check_positive, check_range};
 
-/// Feedback gains of the backstepping law (13)-(33) and the robust terms (18), (32).
+/// Feedback gains of the backstepping law (13)-(33) and the robust terms (18), (32), for an arm
+/// of `N` joints (one entry per joint in each per-joint gain).
 ///
 /// Defaults: the paper's `k1`, `K2`, `K3`; robust gains from `docs/controller.md` (the paper gives
-/// only `eps2 = 1e4`, `eps3 = 1e5`). Robust terms used: `J^T PLds = -Ks2 z2` satisfies (18) when
+/// only `eps2 = 1e4`, `eps3 = 1e5`). For `N != 3` joint `i` takes the paper's gains of its
+/// joint `min(i, 2)` (swing, boom, then stick for every further joint): a starting point for a
+/// scenario to tune, not a design for that arm. Robust terms used: `J^T PLds = -Ks2 z2` satisfies (18) when
 /// `Ks2 >= h2^2 / (4 eps2)`; `I^ be QLds = -ks3 I^ z3` satisfies (32)(ii) for any `ks3 >= 0`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
-pub struct DiarcGains {
+pub struct DiarcGains<const N: usize = 3> {
     /// `k1` (1/s): `z2 = z1' + k1 z1`.
-    pub k1: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub k1: [f64; N],
     /// `K2` (N m s/rad): the `-K2 z2` term of (14).
-    pub k2: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub k2: [f64; N],
     /// `K3` (1/s): the `-Ic K3 z3` term of (29).
-    pub k3: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub k3: [f64; N],
     /// `Ks2` (N m s/rad): the linear robust term of step 1, `J^T PLds = -Ks2 z2`.
-    pub ks2: [f64; 3],
+    #[serde(with = "crate::control::serde_array")]
+    pub ks2: [f64; N],
     /// `ks3` (1/s): the robust term of step 2, `QLds = -ks3 z3 / be`.
     pub ks3: f64,
     /// Fast dynamic compensation of Yao's DIARC (the "direct" part): `dc' = gamma z2` clipped to
@@ -35,13 +42,18 @@ pub struct DiarcGains {
     pub eps3: f64,
 }
 
-impl Default for DiarcGains {
+/// The paper's per-joint gains for `N` joints: joint `i` takes entry `min(i, 2)` of `paper`.
+fn per_joint<const N: usize>(paper: [f64; 3]) -> [f64; N] {
+    std::array::from_fn(|i| paper[i.min(2)])
+}
+
+impl<const N: usize> Default for DiarcGains<N> {
     fn default() -> Self {
         Self {
-            k1: [350.0, 400.0, 350.0],
-            k2: [250.0, 450.0, 320.0],
-            k3: [350.0, 400.0, 220.0],
-            ks2: [2.7, 53.7, 13.2],
+            k1: per_joint([350.0, 400.0, 350.0]),
+            k2: per_joint([250.0, 450.0, 320.0]),
+            k3: per_joint([350.0, 400.0, 220.0]),
+            ks2: per_joint([2.7, 53.7, 13.2]),
             ks3: 10.0,
             fast_compensation_gain: 0.0,
             fast_compensation_max: 20.0,
@@ -55,7 +67,7 @@ impl Default for DiarcGains {
 /// paper's (k1 = 350 1/s at a 1 ms sample time); every gain of the law is bounded by it.
 pub const MAX_GAIN: f64 = 1e9;
 
-impl DiarcGains {
+impl<const N: usize> DiarcGains<N> {
     /// Check every gain; errors name `path.field[i]`.
     pub fn validate(&self, path: &str) -> Result<(), ModelError> {
         for (name, v) in [("k1", &self.k1), ("k2", &self.k2), ("k3", &self.k3)] {
@@ -92,7 +104,7 @@ mod tests {
 
     #[test]
     fn every_gain_is_positive_and_at_most_the_largest_gain() {
-        let d = DiarcGains::default();
+        let d = DiarcGains::<3>::default();
         d.validate("controller.gains").unwrap();
         let mut at_bound = d.clone();
         at_bound.k1 = [MAX_GAIN; 3];
@@ -108,5 +120,23 @@ mod tests {
         zero.k2[0] = 0.0;
         let text = zero.validate("controller.gains").unwrap_err().to_string();
         assert!(text.starts_with("controller.gains.k2[0] = 0"), "{text}");
+    }
+
+    /// For other joint counts the defaults repeat the paper's stick gains past the third joint,
+    /// and a scenario's gains with one entry too few are a parse error naming the count.
+    #[test]
+    fn defaults_and_files_are_sized_by_the_joint_count() {
+        let paper = DiarcGains::<3>::default();
+        let five = DiarcGains::<5>::default();
+        assert_eq!(five.k1[..3], paper.k1);
+        assert_eq!([five.k3[3], five.k3[4]], [paper.k3[2]; 2]);
+        assert_eq!(DiarcGains::<1>::default().k2, [paper.k2[0]]);
+        five.validate("controller.gains").unwrap();
+        let text = toml::to_string(&five).unwrap();
+        assert_eq!(toml::from_str::<DiarcGains<5>>(&text).unwrap(), five);
+        let err = toml::from_str::<DiarcGains<4>>("k1 = [1.0, 2.0, 3.0]")
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("expected 4 numbers"), "{err}");
     }
 }

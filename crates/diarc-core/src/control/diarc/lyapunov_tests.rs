@@ -14,6 +14,7 @@ use nalgebra::Vector4;
 
 use super::beta::{BetaVector, beta_of_theta};
 use super::*;
+use crate::JointVector;
 use crate::arm::payload_split;
 use crate::control::settings::{AnyController, ControllerKind, ControllerSettings};
 use crate::control::trajectory::Trajectory;
@@ -59,7 +60,9 @@ fn lyapunov_along_the_loop(duration: f64, ts: f64, phi3_share: f64) -> Vec<f64> 
             unreachable!()
         };
         let beta_err: BetaVector = g.beta - beta;
-        let v_beta = 0.5 * beta_err.component_div(&g.gamma).dot(&beta_err);
+        let n = g.bounds.len;
+        let e = beta_err.rows(0, n);
+        let v_beta = 0.5 * e.component_div(&g.gamma.rows(0, n)).dot(&e);
         let m = Measurement {
             q: s.q,
             q_dot: s.q_dot,

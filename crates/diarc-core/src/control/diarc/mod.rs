@@ -13,6 +13,9 @@
 //! overparametrised `beta` (23) on its own: step 1 uses its `theta` entries, step 2 the whole
 //! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), module `phi3`), and
 //! `tau = E phi2^T z2 + phi3^T z3` from `V3 + 1/2 beta~^T Gamma^-1 beta~`.
+//!
+//! Generic over the joint count `N` (1..=6) and the parameter count `P = N + 1`; the paper's
+//! arm is `N = 3`, the default.
 
 mod adaptation;
 mod beta;
@@ -20,13 +23,15 @@ mod desired_force;
 mod flow_command;
 mod gains;
 mod phi3;
+#[cfg(test)]
+mod n_joint_support;
 
 pub use adaptation::GradientSettings;
 pub use gains::DiarcGains;
 
 pub(crate) use adaptation::Adaptation;
 
-use nalgebra::{Vector3, Vector4};
+use nalgebra::SVector;
 use num_dual::Dual64;
 
 use self::adaptation::AdaptationReport;
@@ -43,27 +48,28 @@ use super::static_start::{EstimateStart, at_rest, static_estimate};
 use super::trajectory::Reference;
 use crate::arm::{ArmModel, JointTrig, adjugate, coriolis_split, determinant, payload_split_rate};
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, OffsetTrig};
-use crate::{JointVector, ParamVector};
+use crate::sizes::{Joints, ParamSize};
 
-/// The DIARC law (and, by its adaptation, the robust and direct-ARC baselines).
+/// The DIARC law (and, by its adaptation, the robust and direct-ARC baselines) for an arm of
+/// `N` joints with `P = N + 1` parameters.
 #[derive(Debug, Clone)]
-pub struct DiarcController {
-    arm: ArmModel,
-    hydraulics: HydraulicParams,
-    geometry: [CylinderGeometry; 3],
+pub struct DiarcController<const N: usize = 3, const P: usize = 4> {
+    arm: ArmModel<N>,
+    hydraulics: HydraulicParams<N>,
+    geometry: [CylinderGeometry; N],
     /// `(sin, cos)` of the cylinders' triangle offsets, for the shared `sin_cos(q)`.
-    offset_trig: OffsetTrig,
-    gains: DiarcGains,
+    offset_trig: OffsetTrig<N>,
+    gains: DiarcGains<N>,
     sample_time: f64,
-    adaptation: Adaptation,
-    initial_adaptation: Adaptation,
+    adaptation: Adaptation<N, P>,
+    initial_adaptation: Adaptation<N, P>,
     /// The estimator settings when `theta^` starts from the holding pressures (else `None`).
-    holding_start: Option<LeastSquaresSettings>,
+    holding_start: Option<LeastSquaresSettings<P>>,
     /// Whether the first sample has been taken (since construction or [`Controller::reset`]).
     started: bool,
     /// Fast dynamic compensation torque `dc` (N m) and its last rate (N m/s).
-    dc: JointVector,
-    dc_rate: JointVector,
+    dc: SVector<f64, N>,
+    dc_rate: SVector<f64, N>,
     /// Test knob: the share of `phi3^T z3` in direct ARC's `tau` (1).
     #[cfg(test)]
     phi3_share: f64,
@@ -71,11 +77,13 @@ pub struct DiarcController {
 
 /// On the first sample: start `theta^` from the holding pressures if so configured (`settings`)
 /// and the arm is at rest ([`crate::control::static_start`]).
-fn start_estimate(
-    settings: Option<&LeastSquaresSettings>,
-    adaptation: &mut Adaptation,
-    at_start: &RegressionInputs,
-) {
+fn start_estimate<const N: usize, const P: usize>(
+    settings: Option<&LeastSquaresSettings<P>>,
+    adaptation: &mut Adaptation<N, P>,
+    at_start: &RegressionInputs<N>,
+) where
+    Joints<N>: ParamSize<P>,
+{
     if let Some(settings) = settings
         && at_rest(&at_start.q_dot)
     {
@@ -84,19 +92,23 @@ fn start_estimate(
     }
 }
 
-fn dual3(x: &Vector3<f64>, dx: &Vector3<f64>) -> Vector3<Dual64> {
-    Vector3::from_fn(|i, _| Dual64::new(x[i], dx[i]))
+/// The dual vector `x + dx eps`.
+fn dual<const D: usize>(x: &SVector<f64, D>, dx: &SVector<f64, D>) -> SVector<Dual64, D> {
+    SVector::from_fn(|i, _| Dual64::new(x[i], dx[i]))
 }
 
-impl DiarcController {
+impl<const N: usize, const P: usize> DiarcController<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
     /// Build the law on the controller's model of the arm and hydraulics (which may differ from
     /// the true plant's), sampled every `sample_time` (s).
     pub(crate) fn new(
-        arm: ArmModel,
-        hydraulics: HydraulicParams,
-        gains: DiarcGains,
-        adaptation: Adaptation,
-        estimator: &LeastSquaresSettings,
+        arm: ArmModel<N>,
+        hydraulics: HydraulicParams<N>,
+        gains: DiarcGains<N>,
+        adaptation: Adaptation<N, P>,
+        estimator: &LeastSquaresSettings<P>,
         sample_time: f64,
     ) -> Self {
         let geometry = hydraulics.geometry();
@@ -113,27 +125,27 @@ impl DiarcController {
             adaptation,
             holding_start,
             started: false,
-            dc: JointVector::zeros(),
-            dc_rate: JointVector::zeros(),
+            dc: SVector::zeros(),
+            dc_rate: SVector::zeros(),
             #[cfg(test)]
             phi3_share: 1.0,
         }
     }
 
     /// The current parameter estimate `[mL (kg), Tn (N m)]`.
-    pub fn theta_hat(&self) -> ParamVector {
+    pub fn theta_hat(&self) -> SVector<f64, P> {
         self.adaptation.estimate().0
     }
 
     /// The controller's gains.
-    pub fn gains(&self) -> &DiarcGains {
+    pub fn gains(&self) -> &DiarcGains<N> {
         &self.gains
     }
 
-    fn control(&mut self, m: &Measurement, r: &Reference) -> ControlOutput {
+    fn control(&mut self, m: &Measurement<N>, r: &Reference<N>) -> ControlOutput<N, P> {
         let h = &self.hydraulics;
         let dt = self.sample_time;
-        let pl = JointVector::from_fn(|i, _| {
+        let pl = SVector::<f64, N>::from_fn(|i, _| {
             h.cylinders[i].area_cap * m.p_cap[i] - h.cylinders[i].area_rod * m.p_rod[i]
         });
 
@@ -143,17 +155,17 @@ impl DiarcController {
         // and q''^.
         // One sin_cos(q) per joint serves the chain and the cylinders, whose extensions and
         // moment arms J (5), (1) come with their rates along q' (dual sines and cosines).
-        let q_dual = dual3(&m.q, &m.q_dot);
+        let q_dual = dual(&m.q, &m.q_dot);
         let trig = JointTrig::new(&m.q);
         let (split_dual, kin, kin_rate) = payload_split_rate(&self.arm, &trig, &m.q_dot);
         let split = real_split(&split_dual);
-        let cylinders: [_; 3] = std::array::from_fn(|i| {
+        let cylinders: [_; N] = std::array::from_fn(|i| {
             let (s, c, w) = (trig.sin[i], trig.cos[i], m.q_dot[i]);
             let g = &self.geometry[i];
             let offset = self.offset_trig.get(i, g);
             g.kinematics_from_joint_trig(Dual64::new(s, c * w), Dual64::new(c, -s * w), offset)
         });
-        let j_dual = Vector3::from_fn(|i, _| cylinders[i].moment_arm);
+        let j_dual = SVector::<Dual64, N>::from_fn(|i, _| cylinders[i].moment_arm);
         let j = j_dual.map(|d| d.re);
         let joint_torque = j.component_mul(&pl);
         let regression = RegressionInputs {
@@ -178,8 +190,8 @@ impl DiarcController {
         }
         let mut report: AdaptationReport = self.adaptation.update_indirect(&regression, dt);
         let (theta, theta_rate) = self.adaptation.estimate();
-        let tn = Vector3::new(theta[1], theta[2], theta[3]);
-        let k1 = Vector3::from(self.gains.k1);
+        let tn = SVector::<f64, N>::from_fn(|i, _| theta[1 + i]);
+        let k1 = SVector::from(self.gains.k1);
         let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
 
         // q''^ from the estimated model (no acceleration measurement), I^ = |M^| and
@@ -203,12 +215,12 @@ impl DiarcController {
                     + tn
                     + self.dc;
             let adj = adjugate(&m_hat);
-            let det = (0..3).map(|k| m_hat[(0, k)] * adj[(k, 0)]).sum::<f64>();
+            let det = (0..N).map(|k| m_hat[(0, k)] * adj[(k, 0)]).sum::<f64>();
             let m_rate = split_dual.mc.map(|d| d.eps) + split_dual.ml.map(|d| d.eps) * theta[0];
             let q_ddot = if det > 0.0 {
                 adj * accel_torque / det
             } else {
-                JointVector::zeros()
+                SVector::zeros()
             };
             (q_ddot, det, (adj * m_rate).trace(), determinant(&split.mc))
         };
@@ -216,12 +228,12 @@ impl DiarcController {
         // Step 1 and its total derivative in one dual pass.
         let x = StepOneInputs {
             q: q_dual,
-            q_dot: dual3(&m.q_dot, &q_ddot_hat),
-            theta: Vector4::from_fn(|i, _| Dual64::new(theta[i], theta_rate[i])),
-            dc: dual3(&self.dc, &self.dc_rate),
-            qd: dual3(&r.qd, &r.qd_dot),
-            qd_dot: dual3(&r.qd_dot, &r.qd_ddot),
-            qd_ddot: dual3(&r.qd_ddot, &r.qd_dddot),
+            q_dot: dual(&m.q_dot, &q_ddot_hat),
+            theta: dual(&theta, &theta_rate),
+            dc: dual(&self.dc, &self.dc_rate),
+            qd: dual(&r.qd, &r.qd_dot),
+            qd_dot: dual(&r.qd_dot, &r.qd_ddot),
+            qd_ddot: dual(&r.qd_ddot, &r.qd_dddot),
         };
         let s1 = step_one_split_seed(
             &self.arm,
@@ -242,7 +254,7 @@ impl DiarcController {
                 q_dot: m.q_dot,
                 p_cap: m.p_cap,
                 p_rod: m.p_rod,
-                extension: Vector3::from_fn(|i, _| cylinders[i].extension.re),
+                extension: SVector::from_fn(|i, _| cylinders[i].extension.re),
                 moment_arm: j,
                 z2,
                 z3,
@@ -256,7 +268,7 @@ impl DiarcController {
         // Direct parts: phi2 = [-(ML qr'' + CL qr' + GL), I3] (17); the gradient law's
         // tau = E phi2^T z2 + phi3^T z3 (31), and the fast dynamic compensation dc' = gamma z2.
         if let Some((bm, beta, c_qr)) = &direct {
-            let (step_one_share, phi3_share) = bm.adaptation_function(
+            let (step_one_share, phi3_share) = bm.adaptation_function::<P>(
                 &self.gains,
                 &DirectArcSignals {
                     split: &split,
@@ -313,8 +325,16 @@ impl DiarcController {
     }
 }
 
-impl Controller for DiarcController {
-    fn step(&mut self, measurement: &Measurement, reference: &Reference, _t: f64) -> ControlOutput {
+impl<const N: usize, const P: usize> Controller<N, P> for DiarcController<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
+    fn step(
+        &mut self,
+        measurement: &Measurement<N>,
+        reference: &Reference<N>,
+        _t: f64,
+    ) -> ControlOutput<N, P> {
         if !measurement.is_finite() || !reference_is_finite(reference) {
             return non_finite_output();
         }
@@ -324,7 +344,7 @@ impl Controller for DiarcController {
         } else {
             // A finite but extreme measurement can still overflow the law: close the valves.
             let mut safe = out;
-            safe.command = JointVector::zeros();
+            safe.command = SVector::zeros();
             safe.diagnostics.non_finite_input = true;
             safe
         }
@@ -333,8 +353,8 @@ impl Controller for DiarcController {
     fn reset(&mut self) {
         self.adaptation = self.initial_adaptation.clone();
         self.started = false;
-        self.dc = JointVector::zeros();
-        self.dc_rate = JointVector::zeros();
+        self.dc = SVector::zeros();
+        self.dc_rate = SVector::zeros();
     }
 }
 
