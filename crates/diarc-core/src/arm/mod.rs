@@ -47,6 +47,6 @@ mod excavator_tests;
 #[cfg(test)]
 mod n_joint_tests;
 #[cfg(test)]
-mod random_chain;
+pub(crate) mod random_chain;
 #[cfg(test)]
 mod urdf_tests;

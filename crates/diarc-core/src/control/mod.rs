@@ -25,6 +25,8 @@ pub mod regression;
 pub(crate) mod serde_matrix;
 pub mod settings;
 pub mod static_start;
+#[cfg(test)]
+pub(crate) mod test_chain;
 pub mod trajectory;
 
 pub use diarc::{DiarcController, DiarcGains, GradientSettings};

@@ -4,7 +4,7 @@
 //! `Proj(xi)` is the point of the tangent cone of the box at `theta^` nearest to `xi` in the
 //! `Gamma^-1` metric. On an active set `A` of faces (unit outward normals `N`),
 //! `Proj(xi) = xi - Gamma N (N^T Gamma N)^-1 N^T xi` (11). The right `A` is found by searching
-//! the faces at a bound (at most 4 here, so at most 16 sets, smallest first) for the one meeting
+//! the faces at a bound (at most `P = N + 1`, so at most `2^P` sets, smallest first) for the one meeting
 //! the optimality conditions: multipliers `(N^T Gamma N)^-1 N^T xi >= 0` on `A`, and the
 //! projected rate pointing inward or tangential, `n^T Proj(xi) <= 0`, on every other face at a
 //! bound. That point is unique, so the search is exact, terminates, and handles corners and
@@ -12,26 +12,26 @@
 //! the box, and `theta~^T Gamma^-1 (Proj(xi) - xi) <= 0` for every `theta` in the box.
 
 use crate::error::{ModelError, check_finite};
-use crate::{N_PARAMS, ParamMatrix, ParamVector};
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 use super::serde_matrix::vector;
 
-/// The known box `[min, max]` of the parameters (units of `theta`: kg, N m, N m, N m).
+/// The known box `[min, max]` of the `P` parameters (units of `theta`: kg, then N m per joint).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ParamBox {
+pub struct ParamBox<const P: usize = 4> {
     /// Lower bounds `theta_min`.
     #[serde(with = "vector")]
-    pub min: ParamVector,
+    pub min: SVector<f64, P>,
     /// Upper bounds `theta_max`, each strictly above its lower bound.
     #[serde(with = "vector")]
-    pub max: ParamVector,
+    pub max: SVector<f64, P>,
 }
 
-impl ParamBox {
+impl<const P: usize> ParamBox<P> {
     /// Build and validate.
-    pub fn new(min: ParamVector, max: ParamVector) -> Result<Self, ModelError> {
+    pub fn new(min: SVector<f64, P>, max: SVector<f64, P>) -> Result<Self, ModelError> {
         let b = Self { min, max };
         b.validate("bounds")?;
         Ok(b)
@@ -39,7 +39,7 @@ impl ParamBox {
 
     /// Finite bounds with `min[i] < max[i]`; errors name `{field}.min[i]` / `{field}.max[i]`.
     pub fn validate(&self, field: &str) -> Result<(), ModelError> {
-        for i in 0..N_PARAMS {
+        for i in 0..P {
             check_finite(&format!("{field}.min[{i}]"), self.min[i])?;
             check_finite(&format!("{field}.max[{i}]"), self.max[i])?;
             if self.max[i] <= self.min[i] {
@@ -55,17 +55,17 @@ impl ParamBox {
     }
 
     /// Whether `theta` lies in the closed box.
-    pub fn contains(&self, theta: &ParamVector) -> bool {
-        (0..N_PARAMS).all(|i| theta[i] >= self.min[i] && theta[i] <= self.max[i])
+    pub fn contains(&self, theta: &SVector<f64, P>) -> bool {
+        (0..P).all(|i| theta[i] >= self.min[i] && theta[i] <= self.max[i])
     }
 
     /// The nearest point of the box (componentwise clamp).
-    pub fn clamp(&self, theta: &ParamVector) -> ParamVector {
-        ParamVector::from_fn(|i, _| theta[i].clamp(self.min[i], self.max[i]))
+    pub fn clamp(&self, theta: &SVector<f64, P>) -> SVector<f64, P> {
+        SVector::from_fn(|i, _| theta[i].clamp(self.min[i], self.max[i]))
     }
 
     /// The box scaled componentwise by `1/scale` (the bounds of `D^-1 theta`, `scale > 0`).
-    pub fn scaled_down(&self, scale: &ParamVector) -> Self {
+    pub fn scaled_down(&self, scale: &SVector<f64, P>) -> Self {
         Self {
             min: self.min.component_div(scale),
             max: self.max.component_div(scale),
@@ -75,16 +75,16 @@ impl ParamBox {
 
 /// Result of [`project`].
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ProjectedRate {
+pub struct ProjectedRate<const P: usize = 4> {
     /// `Proj(xi)`, in the units of `xi`.
-    pub rate: ParamVector,
+    pub rate: SVector<f64, P>,
     /// Whether the projection changed the rate (some face active).
     pub active: bool,
 }
 
 /// Outward direction of the face at which `theta[i]` sits: `+1` at/over the upper bound, `-1`
 /// at/under the lower one, `0` strictly inside.
-fn outward(bounds: &ParamBox, theta: &ParamVector, i: usize) -> f64 {
+fn outward<const P: usize>(bounds: &ParamBox<P>, theta: &SVector<f64, P>, i: usize) -> f64 {
     if theta[i] >= bounds.max[i] {
         1.0
     } else if theta[i] <= bounds.min[i] {
@@ -99,36 +99,39 @@ fn outward(bounds: &ParamBox, theta: &ParamVector, i: usize) -> f64 {
 /// Exact-arithmetic rounding is cleaned up on the faces at a bound: an active face gets an exactly
 /// tangential rate, and an outward component left by rounding (at most 1e-12 relative) is removed,
 /// so `n^T Proj(xi) <= 0` holds exactly on every face at a bound.
-pub fn project(
-    bounds: &ParamBox,
-    theta_hat: &ParamVector,
-    xi: &ParamVector,
-    gamma: &ParamMatrix,
-) -> ProjectedRate {
-    let sign = ParamVector::from_fn(|i, _| outward(bounds, theta_hat, i));
+///
+/// `P` is at most 7 (`N <= MAX_JOINTS`), so the face sets fit a `u8` bit mask.
+pub fn project<const P: usize>(
+    bounds: &ParamBox<P>,
+    theta_hat: &SVector<f64, P>,
+    xi: &SVector<f64, P>,
+    gamma: &SMatrix<f64, P, P>,
+) -> ProjectedRate<P> {
+    const { assert!(P < 8, "the face sets are u8 bit masks") };
+    let sign = SVector::from_fn(|i, _| outward(bounds, theta_hat, i));
     // Faces at a bound; none of them pointed outward -> the rate is admissible as it is.
-    let at_bound: u8 = (0..N_PARAMS)
+    let at_bound: u8 = (0..P)
         .filter(|&i| sign[i] != 0.0)
         .fold(0, |m, i| m | (1 << i));
-    if (0..N_PARAMS).all(|i| sign[i] * xi[i] <= 0.0) {
+    if (0..P).all(|i| sign[i] * xi[i] <= 0.0) {
         return ProjectedRate {
             rate: *xi,
             active: false,
         };
     }
     let tol = 1e-12 * xi.amax();
-    let mut best: Option<(u8, ParamVector)> = None;
+    let mut best: Option<(u8, SVector<f64, P>)> = None;
     // Subsets of the faces at a bound, in order of size (the empty set is excluded above).
     'search: for size in 1..=at_bound.count_ones() {
-        for set in 1u8..16 {
+        for set in 1u8..=at_bound {
             if set & !at_bound != 0 || set.count_ones() != size {
                 continue;
             }
             let (rate, multipliers) = solve_active_set(set, &sign, xi, gamma);
             let in_set = |i: usize| set & (1 << i) != 0;
             let dual_ok =
-                (0..N_PARAMS).all(|i| !in_set(i) || multipliers[i] >= -1e-12 * multipliers.amax());
-            let primal_ok = (0..N_PARAMS).all(|i| in_set(i) || sign[i] * rate[i] <= tol);
+                (0..P).all(|i| !in_set(i) || multipliers[i] >= -1e-12 * multipliers.amax());
+            let primal_ok = (0..P).all(|i| in_set(i) || sign[i] * rate[i] <= tol);
             if dual_ok && primal_ok {
                 best = Some((set, rate));
                 break 'search;
@@ -140,7 +143,7 @@ pub fn project(
         let (rate, _) = solve_active_set(at_bound, &sign, xi, gamma);
         (at_bound, rate)
     });
-    for i in 0..N_PARAMS {
+    for i in 0..P {
         if set & (1 << i) != 0 || sign[i] * rate[i] > 0.0 {
             rate[i] = 0.0;
         }
@@ -150,27 +153,27 @@ pub fn project(
 
 /// For the active set `set` (bit i = face of parameter i, outward normal `sign[i] e_i`): the rate
 /// `xi - Gamma N lambda` with `(N^T Gamma N) lambda = N^T xi`, and `lambda` (zero off the set).
-/// The reduced system is embedded in a 4x4 SPD matrix (identity rows off the set), so it is
+/// The reduced system is embedded in a P x P SPD matrix (identity rows off the set), so it is
 /// solved by a stack Cholesky factorisation.
-fn solve_active_set(
+fn solve_active_set<const P: usize>(
     set: u8,
-    sign: &ParamVector,
-    xi: &ParamVector,
-    gamma: &ParamMatrix,
-) -> (ParamVector, ParamVector) {
+    sign: &SVector<f64, P>,
+    xi: &SVector<f64, P>,
+    gamma: &SMatrix<f64, P, P>,
+) -> (SVector<f64, P>, SVector<f64, P>) {
     let on = |i: usize| set & (1 << i) != 0;
-    let k = ParamMatrix::from_fn(|i, j| match (on(i), on(j)) {
+    let k = SMatrix::<f64, P, P>::from_fn(|i, j| match (on(i), on(j)) {
         (true, true) => sign[i] * sign[j] * gamma[(i, j)],
         _ if i == j => 1.0,
         _ => 0.0,
     });
-    let b = ParamVector::from_fn(|i, _| if on(i) { sign[i] * xi[i] } else { 0.0 });
+    let b = SVector::from_fn(|i, _| if on(i) { sign[i] * xi[i] } else { 0.0 });
     let lambda = match k.cholesky() {
         Some(ch) => ch.solve(&b),
         None => {
             return (
-                ParamVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }),
-                ParamVector::zeros(),
+                SVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }),
+                SVector::zeros(),
             );
         }
     };

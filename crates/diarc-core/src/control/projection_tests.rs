@@ -1,4 +1,5 @@
 use super::*;
+use crate::{N_PARAMS, ParamMatrix, ParamVector};
 use proptest::prelude::*;
 
 fn unit_box() -> ParamBox {
@@ -183,4 +184,116 @@ fn bad_boxes_are_rejected_with_the_field() {
         b.clamp(&ParamVector::new(3.0, -5.0, 0.5, 9.0)),
         ParamVector::new(2.5, -2.0, 0.5, 2.0)
     );
+}
+
+/// The properties for `P = N + 1` parameters of an arm of `N` joints, on the box
+/// `[0, 2.5] x [-2, 2]^N` (normalised units).
+mod any_joint_count {
+    use super::super::*;
+    use nalgebra::{SMatrix, SVector};
+    use proptest::prelude::*;
+
+    fn unit_box<const P: usize>() -> ParamBox<P> {
+        let bound =
+            |mass: f64, torque: f64| SVector::from_fn(|i, _| if i == 0 { mass } else { torque });
+        ParamBox::new(bound(0.0, -2.0), bound(2.5, 2.0)).unwrap()
+    }
+
+    /// A random SPD `L L^T + d I`, scaled by `s`, from `P * P` entries of `L`.
+    fn spd<const P: usize>(l: &[f64], d: f64, s: f64) -> SMatrix<f64, P, P> {
+        let l = SMatrix::<f64, P, P>::from_column_slice(l);
+        (l * l.transpose() + SMatrix::identity() * d) * s
+    }
+
+    /// An estimate with component `i` at the lower bound (`which[i] = 0`), at the upper one (1)
+    /// or inside at the fraction `f[i]` of the box.
+    fn on_faces<const P: usize>(which: &[u8], f: &[f64]) -> SVector<f64, P> {
+        let b = unit_box::<P>();
+        SVector::from_fn(|i, _| match which[i] {
+            0 => b.min[i],
+            1 => b.max[i],
+            _ => b.min[i] + f[i] * (b.max[i] - b.min[i]),
+        })
+    }
+
+    /// One random case: `Gamma`, two rates `xi`, an estimate on faces and a `theta` anywhere
+    /// in the box.
+    type Case = (
+        Vec<f64>,
+        f64,
+        f64,
+        [Vec<f64>; 2],
+        Vec<u8>,
+        Vec<f64>,
+        Vec<f64>,
+    );
+
+    fn case(p: usize) -> impl Strategy<Value = Case> {
+        (
+            prop::collection::vec(-1.0..1.0f64, p * p),
+            1e-4..1.0f64,
+            0.01..100.0f64,
+            [
+                prop::collection::vec(-10.0..10.0f64, p),
+                prop::collection::vec(-10.0..10.0f64, p),
+            ],
+            prop::collection::vec(0u8..3, p),
+            prop::collection::vec(0.01..0.99f64, p),
+            prop::collection::vec(0.0..=1.0f64, p),
+        )
+    }
+
+    /// P2 of (11), `theta~^T Gamma^-1 (Proj(xi) - xi) <= 0` for `theta` in the box; `Proj` is
+    /// non-expanding in the `Gamma^-1` metric (`|Proj(xi) - Proj(xi2)| <= |xi - xi2|`, and so
+    /// `|Proj(xi)| <= |xi|`); the rate points inward on every face at a bound; an Euler step
+    /// with it, clamped, stays in the box.
+    fn check<const P: usize>(c: &Case) -> Result<(), TestCaseError> {
+        let (l, d, s, [xi, xi2], which, f, at) = c;
+        let b = unit_box::<P>();
+        let g = spd::<P>(l, *d, *s);
+        let xi = SVector::<f64, P>::from_column_slice(xi);
+        let xi2 = SVector::<f64, P>::from_column_slice(xi2);
+        let theta_hat = on_faces::<P>(which, f);
+        let theta = SVector::<f64, P>::from_fn(|i, _| b.min[i] + at[i] * (b.max[i] - b.min[i]));
+        let p = project(&b, &theta_hat, &xi, &g);
+        let g_inv = g.cholesky().unwrap().inverse();
+        let err = theta_hat - theta;
+        let p2 = err.dot(&(g_inv * (p.rate - xi)));
+        let scale = err.norm() * g_inv.norm() * xi.norm();
+        prop_assert!(p2 <= 1e-9 * scale, "P2: {p2:e} (scale {scale:e})");
+        let metric = |v: &SVector<f64, P>| v.dot(&(g_inv * v));
+        let tol = 1e-9 * g_inv.norm() * (xi.norm_squared() + xi2.norm_squared());
+        prop_assert!(metric(&p.rate) <= metric(&xi) + tol);
+        let p_2 = project(&b, &theta_hat, &xi2, &g);
+        let (gap, before) = (metric(&(p.rate - p_2.rate)), metric(&(xi - xi2)));
+        prop_assert!(gap <= before + tol, "expands: {gap:e} > {before:e}");
+        for i in 0..P {
+            prop_assert!(
+                outward(&b, &theta_hat, i) * p.rate[i] <= 0.0,
+                "face {i}: {:?}",
+                p.rate
+            );
+        }
+        prop_assert!(b.contains(&b.clamp(&(theta_hat + p.rate * 0.05))));
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(256))]
+
+        #[test]
+        fn two_joints(c in case(3)) { check::<3>(&c)?; }
+
+        #[test]
+        fn three_joints(c in case(4)) { check::<4>(&c)?; }
+
+        #[test]
+        fn four_joints(c in case(5)) { check::<5>(&c)?; }
+
+        #[test]
+        fn five_joints(c in case(6)) { check::<6>(&c)?; }
+
+        #[test]
+        fn six_joints(c in case(7)) { check::<7>(&c)?; }
+    }
 }

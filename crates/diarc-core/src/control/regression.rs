@@ -1,11 +1,12 @@
 //! The filtered regression (35)-(36) of the design model (34) without acceleration:
 //! `y = Psi^T theta`, with `Hf = 1/(tau s + 1)`,
-//! `y = Omega1 + OmegaCm + OmegaGm - OmegaT + Hf[B q']`, `Psi^T = [-(Omega2 + OmegaCp + OmegaGp), Hf[1] I3]`.
+//! `y = Omega1 + OmegaCm + OmegaGm - OmegaT + Hf[B q']`, `Psi^T = [-(Omega2 + OmegaCp + OmegaGp), Hf[1] I_N]`,
+//! for `N` joints and `P = N + 1` parameters `theta = [mL, Tn_1..Tn_N]` (`Psi` is P x N).
 //!
 //! `Omega1 = Hf[Mc q'']` is formed from `q'` only (35): `tau Omega11' = -Omega11 - Mc q'/tau - Mc' q'`,
 //! `Omega1 = Omega11 + Mc q'/tau`; `Omega2 = Hf[ML q'']` likewise. Because every filter is the same
 //! linear `Hf`, the filters whose outputs are only ever summed share one state (linearity): one
-//! 3-vector state for `y` (input `-(Mc q'/tau + Mc' q') + Cc q' + Gc + B q' - J^T PL`), one for the
+//! N-vector state for `y` (input `-(Mc q'/tau + Mc' q') + Cc q' + Gc + B q' - J^T PL`), one for the
 //! first row of `Psi` (input `-(ML q'/tau + ML' q') + CL q' + GL`), one for the instrument's
 //! row (the same with the reference velocity in `ML q'/tau`, [`super::instrument`]) and a
 //! scalar for `Hf[1]`.
@@ -27,12 +28,13 @@
 use super::instrument::Instrument;
 use super::serde_matrix::matrix;
 use crate::error::{ModelError, check_finite, check_positive};
-use crate::{JointMatrix, JointVector};
-use nalgebra::Matrix4x3;
+use crate::sizes::{Joints, ParamSize};
+use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
-/// The regressor `Psi` (4 x 3): `y = Psi^T theta`.
-pub type Regressor = Matrix4x3<f64>;
+/// The regressor `Psi` (P x N, `P = N + 1` rows for `theta = [mL, Tn_1..Tn_N]`, one column per
+/// joint): `y = Psi^T theta` (N m). Row 0 in N m/kg, the torque rows dimensionless.
+pub type Regressor<const N: usize = 3, const P: usize = 4> = SMatrix<f64, P, N>;
 
 /// How the sampled filter inputs are interpolated between samples (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -47,38 +49,40 @@ pub enum FilterHold {
 
 /// Settings of the regression filter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct RegressionSettings {
+// No inferred `Self: Default` bound: serde_derive cannot name a const-generic `Self` there
+// (the impl below is for every size).
+#[serde(deny_unknown_fields, default, bound(deserialize = ""))]
+pub struct RegressionSettings<const N: usize = 3> {
     /// Filter time constant `tau` of `Hf = 1/(tau s + 1)` (s). Default 0.01 s.
     pub time_constant: f64,
     /// Interpolation of the inputs between samples. Default linear.
     pub hold: FilterHold,
     /// Known viscous friction `B` (N m s/rad), entering (34) as `B q'`. Default zero.
     #[serde(with = "matrix")]
-    pub viscous_friction: JointMatrix,
+    pub viscous_friction: SMatrix<f64, N, N>,
     /// The least squares' gain direction: `Psi` (the paper's) or the instrument along the
     /// reference velocity ([`super::instrument`]). Default `Psi`.
     pub instrument: Instrument,
 }
 
-impl Default for RegressionSettings {
+impl<const N: usize> Default for RegressionSettings<N> {
     fn default() -> Self {
         Self {
             time_constant: 0.01,
             hold: FilterHold::Linear,
-            viscous_friction: JointMatrix::zeros(),
+            viscous_friction: SMatrix::zeros(),
             instrument: Instrument::None,
         }
     }
 }
 
-impl RegressionSettings {
+impl<const N: usize> RegressionSettings<N> {
     /// `tau > 0`, `B` finite; errors name `regression.<field>`.
     pub fn validate(&self) -> Result<(), ModelError> {
         check_positive("regression.time_constant", self.time_constant)?;
         for (k, b) in self.viscous_friction.iter().enumerate() {
             check_finite(
-                &format!("regression.viscous_friction[{}][{}]", k % 3, k / 3),
+                &format!("regression.viscous_friction[{}][{}]", k % N, k / N),
                 *b,
             )?;
         }
@@ -88,54 +92,57 @@ impl RegressionSettings {
 
 /// The measured and model signals of (34) at one sample, all along the current motion.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct RegressionInputs {
+pub struct RegressionInputs<const N: usize = 3> {
     /// Mass matrix without payload `Mc(q)` (kg m^2).
-    pub mc: JointMatrix,
+    pub mc: SMatrix<f64, N, N>,
     /// Payload part `ML(q)` of the mass matrix per kg of payload (m^2).
-    pub ml: JointMatrix,
+    pub ml: SMatrix<f64, N, N>,
     /// `Mc' = dMc/dt` along the motion (kg m^2/s; equals `Cc + Cc^T`).
-    pub mc_dot: JointMatrix,
+    pub mc_dot: SMatrix<f64, N, N>,
     /// `ML'` along the motion (m^2/s).
-    pub ml_dot: JointMatrix,
+    pub ml_dot: SMatrix<f64, N, N>,
     /// `Cc(q, q') q'` (N m).
-    pub cc_qdot: JointVector,
+    pub cc_qdot: SVector<f64, N>,
     /// `CL(q, q') q'` per kg of payload (N m/kg).
-    pub cl_qdot: JointVector,
+    pub cl_qdot: SVector<f64, N>,
     /// Gravity without payload `Gc(q)` (N m).
-    pub gc: JointVector,
+    pub gc: SVector<f64, N>,
     /// Payload gravity `GL(q)` per kg (N m/kg).
-    pub gl: JointVector,
+    pub gl: SVector<f64, N>,
     /// Actuator torque `J^T PL` (N m).
-    pub joint_torque: JointVector,
+    pub joint_torque: SVector<f64, N>,
     /// Joint velocities `q'` (rad/s).
-    pub q_dot: JointVector,
+    pub q_dot: SVector<f64, N>,
     /// The reference velocity `qd'` (rad/s): the instrument's ([`Instrument::Reference`]).
-    pub reference_q_dot: JointVector,
+    pub reference_q_dot: SVector<f64, N>,
 }
 
 /// State of the filtered regression (35)-(36). Small and `Clone`; `update` does not allocate.
 #[derive(Debug, Clone, PartialEq)]
-pub struct FilteredRegressor {
-    settings: RegressionSettings,
+pub struct FilteredRegressor<const N: usize = 3, const P: usize = 4> {
+    settings: RegressionSettings<N>,
     /// State of `Hf` for `y` without its `Mc q'/tau` feed-through (N m).
-    x_y: JointVector,
+    x_y: SVector<f64, N>,
     /// State of `Hf` for the first row of `-Psi` without its `ML q'/tau` feed-through (N m/kg).
-    x_psi: JointVector,
+    x_psi: SVector<f64, N>,
     /// State of `Hf` for the instrument's payload row, like `x_psi` along `qd'` (N m/kg).
-    x_zeta: JointVector,
+    x_zeta: SVector<f64, N>,
     /// `Hf[1]`.
     x_one: f64,
     /// Filter inputs (`y`, `Psi` row, instrument row) at the previous sample (`None` before
     /// the first sample).
-    previous: Option<[JointVector; 3]>,
+    previous: Option<[SVector<f64, N>; 3]>,
     /// The instrument `Zeta` at the last sample (`Psi` without an instrument).
-    zeta: Regressor,
+    zeta: Regressor<N, P>,
 }
 
-impl FilteredRegressor {
+impl<const N: usize, const P: usize> FilteredRegressor<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
     /// Whether every filter state is finite.
     pub fn is_finite(&self) -> bool {
-        let finite = |v: &JointVector| v.iter().all(|x| x.is_finite());
+        let finite = |v: &SVector<f64, N>| v.iter().all(|x| x.is_finite());
         finite(&self.x_y)
             && finite(&self.x_psi)
             && finite(&self.x_zeta)
@@ -144,17 +151,17 @@ impl FilteredRegressor {
     }
 
     /// A regressor with zero filter states; fails on invalid settings.
-    pub fn new(settings: RegressionSettings) -> Result<Self, ModelError> {
+    pub fn new(settings: RegressionSettings<N>) -> Result<Self, ModelError> {
         settings.validate()?;
         Ok(Self::at_zero(settings))
     }
 
-    fn at_zero(settings: RegressionSettings) -> Self {
+    fn at_zero(settings: RegressionSettings<N>) -> Self {
         Self {
             settings,
-            x_y: JointVector::zeros(),
-            x_psi: JointVector::zeros(),
-            x_zeta: JointVector::zeros(),
+            x_y: SVector::zeros(),
+            x_psi: SVector::zeros(),
+            x_zeta: SVector::zeros(),
             x_one: 0.0,
             previous: None,
             zeta: Regressor::zeros(),
@@ -162,7 +169,7 @@ impl FilteredRegressor {
     }
 
     /// The settings in use.
-    pub fn settings(&self) -> &RegressionSettings {
+    pub fn settings(&self) -> &RegressionSettings<N> {
         &self.settings
     }
 
@@ -174,7 +181,11 @@ impl FilteredRegressor {
     /// Take the sample `inputs` at `dt` (s) after the previous one and return `(y, Psi)` at this
     /// sample (`y` in N m). The first call ignores `dt`; a non-positive or non-finite `dt` does
     /// not advance the filters.
-    pub fn update(&mut self, inputs: &RegressionInputs, dt: f64) -> (JointVector, Regressor) {
+    pub fn update(
+        &mut self,
+        inputs: &RegressionInputs<N>,
+        dt: f64,
+    ) -> (SVector<f64, N>, Regressor<N, P>) {
         let tau = self.settings.time_constant;
         let qd = &inputs.q_dot;
         let feed_y = inputs.mc * qd / tau;
@@ -226,10 +237,10 @@ impl FilteredRegressor {
     }
 
     /// The regressor with payload row `row0` and torque rows `Hf[1] I`.
-    fn regressor(&self, row0: &JointVector) -> Regressor {
-        let mut psi = Regressor::zeros();
+    fn regressor(&self, row0: &SVector<f64, N>) -> Regressor<N, P> {
+        let mut psi = Regressor::<N, P>::zeros();
         psi.row_mut(0).copy_from(&row0.transpose());
-        for i in 0..3 {
+        for i in 0..N {
             psi[(i + 1, i)] = self.x_one;
         }
         psi
@@ -237,7 +248,7 @@ impl FilteredRegressor {
 
     /// The instrument `Zeta` of the last [`Self::update`] ([`super::instrument`]): `Psi`
     /// itself unless the settings ask for [`Instrument::Reference`].
-    pub fn instrument(&self) -> &Regressor {
+    pub fn instrument(&self) -> &Regressor<N, P> {
         &self.zeta
     }
 

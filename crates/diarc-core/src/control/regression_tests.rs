@@ -1,5 +1,5 @@
 use super::*;
-use crate::ParamVector;
+use crate::{JointMatrix, JointVector, ParamVector};
 
 /// A smooth symmetric positive definite matrix function of time and its derivative.
 fn smooth_spd(t: f64, a: f64) -> (JointMatrix, JointMatrix) {
@@ -200,7 +200,10 @@ fn hf_one_is_the_exact_step_response() {
         assert_eq!(psi[(1, 1)], 0.0);
     }
     reg.reset();
-    assert_eq!(reg.update(&zero_inputs(), 1e-3).1, Regressor::zeros());
+    assert_eq!(
+        reg.update(&zero_inputs(), 1e-3).1,
+        Regressor::<3, 4>::zeros()
+    );
 }
 
 #[test]
@@ -260,5 +263,54 @@ fn the_instrument_is_psi_with_the_reference_velocity_in_closed_form() {
             dt,
         );
         assert!((same.instrument() - psi_same).amax() <= 1e-12 * psi_same.amax());
+    }
+}
+
+/// The residual `y - Psi^T theta` of a random chain of `N` joints ([`super::super::test_chain`])
+/// moving smoothly under a random `theta` and viscous friction, over the torque scale, after
+/// the filter transient (0.2 s) of a 2 s run at 1 ms.
+fn chain_residual<const N: usize, const P: usize>(seed: u64) -> f64
+where
+    Joints<N>: ParamSize<P>,
+{
+    use super::super::test_chain::{Motion, design_inputs, random_arm, random_theta, uniform};
+    use crate::arm::random_chain::SplitMix;
+    let arm = random_arm::<N>(seed);
+    let mut rng = SplitMix::new(seed ^ 0x4e9);
+    let theta = random_theta::<P>(&mut rng);
+    let motion = Motion::<N>::random(&mut rng);
+    let b = SMatrix::<f64, N, N>::from_diagonal(&uniform(&mut rng, 1.0, 10.0));
+    let settings = RegressionSettings {
+        viscous_friction: b,
+        ..RegressionSettings::default()
+    };
+    let mut reg = FilteredRegressor::<N, P>::new(settings).unwrap();
+    let (mut late, mut scale) = (0.0f64, 0.0f64);
+    for k in 0..2000 {
+        let t = k as f64 * 1e-3;
+        let inputs = design_inputs(&arm, &motion.at(t), &theta, &b);
+        let (y, psi) = reg.update(&inputs, 1e-3);
+        scale = scale.max(inputs.joint_torque.amax());
+        if t > 0.2 {
+            late = late.max((y - psi.transpose() * theta).amax());
+        }
+    }
+    late / scale
+}
+
+#[test]
+fn the_regression_holds_on_random_chains_of_every_joint_count() {
+    for seed in 1..=3 {
+        let residuals = [
+            chain_residual::<1, 2>(seed),
+            chain_residual::<2, 3>(seed),
+            chain_residual::<3, 4>(seed),
+            chain_residual::<4, 5>(seed),
+            chain_residual::<5, 6>(seed),
+            chain_residual::<6, 7>(seed),
+        ];
+        eprintln!("chain {seed}: relative residual for N = 1..6: {residuals:?}");
+        // The linear hold leaves about (dt/tau)^2/12 of the filtered rates (module doc).
+        assert!(residuals.iter().all(|r| *r < 1e-4), "{residuals:?}");
     }
 }

@@ -28,7 +28,10 @@
 //!   of "update while `lambda_max <= rhoM`", which still lets excitation shrink a large `Gamma`.
 //! * **Reset.** After the update, `lambda_min(Gamma) <= rho1` resets `Gamma = rho0 I`.
 //!
-//! The update allocates nothing (4x4 stack Cholesky and symmetric eigenvalues) and cannot fail;
+//! For `N` joints the estimate has `P = N + 1` parameters `theta = [mL, Tn_1..Tn_N]`
+//! (`Joints<N>: ParamSize<P>`, [`crate::sizes`]).
+//!
+//! The update allocates nothing (P x P stack Cholesky and symmetric eigenvalues) and cannot fail;
 //! health comes back as [`EstimatorDiagnostics`].
 
 mod settings;
@@ -39,11 +42,12 @@ use super::projection::{ParamBox, project};
 use super::rate_limit::saturate_rate;
 use super::regression::Regressor;
 use crate::error::ModelError;
-use crate::{JointVector, ParamMatrix, ParamVector};
+use crate::sizes::{Joints, ParamSize};
+use nalgebra::{SMatrix, SVector};
 
 /// What one [`LeastSquares::update`] did.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct EstimatorDiagnostics {
+pub struct EstimatorDiagnostics<const N: usize = 3> {
     /// Smallest eigenvalue of `Gamma` (normalised units) after the update.
     pub gamma_min_eigenvalue: f64,
     /// Largest eigenvalue of `Gamma` after the update.
@@ -59,35 +63,52 @@ pub struct EstimatorDiagnostics {
     /// Whether the covariance update was dropped (rate limited or at `rhoM`).
     pub frozen: bool,
     /// Prediction error `y - Psi^T theta^` before the update (N m).
-    pub prediction_error: JointVector,
+    pub prediction_error: SVector<f64, N>,
 }
 
 /// The estimator state: `theta^`, `Gamma` and its information matrix. `Clone`, allocation-free.
 #[derive(Debug, Clone, PartialEq)]
-pub struct LeastSquares {
-    settings: LeastSquaresSettings,
+pub struct LeastSquares<const N: usize = 3, const P: usize = 4> {
+    settings: LeastSquaresSettings<P>,
     /// The box in normalised units.
-    bounds_n: ParamBox,
-    theta_n: ParamVector,
-    rate_n: ParamVector,
+    bounds_n: ParamBox<P>,
+    theta_n: SVector<f64, P>,
+    rate_n: SVector<f64, P>,
     /// `P = Gamma^-1` (normalised).
-    information: ParamMatrix,
-    gamma: ParamMatrix,
+    information: SMatrix<f64, P, P>,
+    gamma: SMatrix<f64, P, P>,
     eig_range: (f64, f64),
     resets: u64,
 }
 
-/// Smallest and largest eigenvalue of a symmetric 4x4 matrix.
-fn eigen_range(m: &ParamMatrix) -> (f64, f64) {
-    let ev = m.symmetric_eigenvalues();
-    (ev.min(), ev.max())
+/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` in `1..=7`.
+///
+/// nalgebra's symmetric eigenvalues need `Const<P>: DimSub<U1>`, which holds for every literal
+/// size but not for a generic `P`; the matrix is therefore handed to the solver at its literal
+/// size (a copy the optimiser removes, `P` being a constant), so no bound leaks to the callers.
+fn eigen_range<const P: usize>(m: &SMatrix<f64, P, P>) -> (f64, f64) {
+    macro_rules! at_literal_size {
+        ($($p:literal)*) => {
+            match P {
+                $($p => {
+                    let ev = SMatrix::<f64, $p, $p>::from_fn(|i, j| m[(i, j)]).symmetric_eigenvalues();
+                    (ev.min(), ev.max())
+                })*
+                _ => unreachable!("Joints<N>: ParamSize<P> bounds P to 2..=7"),
+            }
+        };
+    }
+    at_literal_size!(1 2 3 4 5 6 7)
 }
 
-fn symmetrise(m: &ParamMatrix) -> ParamMatrix {
+fn symmetrise<const P: usize>(m: &SMatrix<f64, P, P>) -> SMatrix<f64, P, P> {
     (m + m.transpose()) * 0.5
 }
 
-impl LeastSquares {
+impl<const N: usize, const P: usize> LeastSquares<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
     /// Whether the estimate, its rate and the information matrix are all finite.
     pub fn is_finite(&self) -> bool {
         self.theta_n.iter().all(|v| v.is_finite())
@@ -97,15 +118,15 @@ impl LeastSquares {
     }
 
     /// An estimator at `theta0` with `Gamma = rho0 I`; fails on invalid settings.
-    pub fn new(settings: LeastSquaresSettings) -> Result<Self, ModelError> {
+    pub fn new(settings: LeastSquaresSettings<P>) -> Result<Self, ModelError> {
         settings.validate()?;
         let rho0 = settings.rho0;
         Ok(Self {
             bounds_n: settings.bounds.scaled_down(&settings.scale),
             theta_n: settings.theta0.component_div(&settings.scale),
-            rate_n: ParamVector::zeros(),
-            information: ParamMatrix::identity() / rho0,
-            gamma: ParamMatrix::identity() * rho0,
+            rate_n: SVector::zeros(),
+            information: SMatrix::identity() / rho0,
+            gamma: SMatrix::identity() * rho0,
             eig_range: (rho0, rho0),
             resets: 0,
             settings,
@@ -113,37 +134,37 @@ impl LeastSquares {
     }
 
     /// The settings in use.
-    pub fn settings(&self) -> &LeastSquaresSettings {
+    pub fn settings(&self) -> &LeastSquaresSettings<P> {
         &self.settings
     }
 
-    /// Current estimate `theta^ = [mL (kg), Tn1, Tn2, Tn3 (N m)]`.
-    pub fn theta_hat(&self) -> ParamVector {
+    /// Current estimate `theta^ = [mL (kg), Tn_1..Tn_N (N m)]`.
+    pub fn theta_hat(&self) -> SVector<f64, P> {
         self.theta_n.component_mul(&self.settings.scale)
     }
 
     /// The rate `theta^'` applied in the last update (kg/s, N m/s); the DIARC law's (27) uses it.
-    pub fn theta_hat_rate(&self) -> ParamVector {
+    pub fn theta_hat_rate(&self) -> SVector<f64, P> {
         self.rate_n.component_mul(&self.settings.scale)
     }
 
     /// Move the estimate to `theta` (kg, N m; clamped to the box) with a zero rate, keeping
     /// `Gamma`: the start from the holding pressures ([`crate::control::static_start`]).
-    pub fn restart_at(&mut self, theta: &ParamVector) {
+    pub fn restart_at(&mut self, theta: &SVector<f64, P>) {
         self.theta_n = self
             .bounds_n
             .clamp(&theta.component_div(&self.settings.scale));
-        self.rate_n = ParamVector::zeros();
+        self.rate_n = SVector::zeros();
     }
 
     /// `Gamma` in normalised units.
-    pub fn gamma(&self) -> &ParamMatrix {
+    pub fn gamma(&self) -> &SMatrix<f64, P, P> {
         &self.gamma
     }
 
     /// `Gamma` in physical units, `D Gamma_n D`.
-    pub fn gamma_physical(&self) -> ParamMatrix {
-        let d = ParamMatrix::from_diagonal(&self.settings.scale);
+    pub fn gamma_physical(&self) -> SMatrix<f64, P, P> {
+        let d = SMatrix::from_diagonal(&self.settings.scale);
         d * self.gamma * d
     }
 
@@ -155,7 +176,12 @@ impl LeastSquares {
     /// One estimator update with the regression sample `y = Psi^T theta` (`y` in N m, `Psi` from
     /// [`super::FilteredRegressor`]) over the sample time `dt` (s). A non-positive or non-finite
     /// `dt` leaves the state unchanged.
-    pub fn update(&mut self, y: &JointVector, psi: &Regressor, dt: f64) -> EstimatorDiagnostics {
+    pub fn update(
+        &mut self,
+        y: &SVector<f64, N>,
+        psi: &Regressor<N, P>,
+        dt: f64,
+    ) -> EstimatorDiagnostics<N> {
         self.update_instrumented(y, psi, psi, dt)
     }
 
@@ -164,15 +190,15 @@ impl LeastSquares {
     /// `Gamma Zeta (y - Psi^T theta^)`. With `zeta = psi` this is (37) itself.
     pub fn update_instrumented(
         &mut self,
-        y: &JointVector,
-        psi: &Regressor,
-        zeta: &Regressor,
+        y: &SVector<f64, N>,
+        psi: &Regressor<N, P>,
+        zeta: &Regressor<N, P>,
         dt: f64,
-    ) -> EstimatorDiagnostics {
+    ) -> EstimatorDiagnostics<N> {
         let s = &self.settings;
-        let psi_n = Regressor::from_fn(|i, j| s.scale[i] * psi[(i, j)]);
+        let psi_n = Regressor::<N, P>::from_fn(|i, j| s.scale[i] * psi[(i, j)]);
         let error = y - psi_n.transpose() * self.theta_n;
-        let zeta_n = Regressor::from_fn(|i, j| s.scale[i] * zeta[(i, j)]);
+        let zeta_n = Regressor::<N, P>::from_fn(|i, j| s.scale[i] * zeta[(i, j)]);
         let mut diag = EstimatorDiagnostics {
             gamma_min_eigenvalue: self.eig_range.0,
             gamma_max_eigenvalue: self.eig_range.1,
@@ -199,7 +225,7 @@ impl LeastSquares {
         // Gain for this sample: the end-of-sample one (falls back to the current on a failed factorisation).
         let gain = gamma_next.unwrap_or(self.gamma);
         let xi = gain * zeta_n * error * (c / (dt * den));
-        let sat = saturate_rate(&xi, &ParamVector::repeat(1.0), s.rate_limit);
+        let sat = saturate_rate(&xi, &SVector::repeat(1.0), s.rate_limit);
         diag.rate_limited = sat.limited;
         if let Some(g) = gamma_next
             && !sat.limited
@@ -215,8 +241,8 @@ impl LeastSquares {
         self.rate_n = proj.rate;
         self.theta_n = self.bounds_n.clamp(&(self.theta_n + proj.rate * dt));
         if self.eig_range.0 <= s.rho1 {
-            self.information = ParamMatrix::identity() / s.rho0;
-            self.gamma = ParamMatrix::identity() * s.rho0;
+            self.information = SMatrix::identity() / s.rho0;
+            self.gamma = SMatrix::identity() * s.rho0;
             self.eig_range = (s.rho0, s.rho0);
             self.resets += 1;
             diag.reset = true;
@@ -230,5 +256,7 @@ impl LeastSquares {
     }
 }
 
+#[cfg(test)]
+mod n_joint_tests;
 #[cfg(test)]
 mod tests;

@@ -4,14 +4,18 @@ use crate::control::projection::ParamBox;
 use crate::control::serde_matrix::vector;
 use crate::control::static_start::{EstimateStart, MAX_START_TORQUE_NOISE};
 use crate::error::{ModelError, Num, check_positive, check_range};
-use crate::{N_PARAMS, ParamVector};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// Settings of [`super::LeastSquares`]. `Gamma`, `rho0`, `rho1`, `rho_max` and `rate_limit` are in
 /// normalised units (`theta_n = D^-1 theta`, `D = diag(scale)`); `bounds` and `theta0` are physical.
+/// `P = N + 1` parameters for `N` joints (`theta = [mL, Tn_1..Tn_N]`); each vector reads from a
+/// TOML array of exactly `P` numbers.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct LeastSquaresSettings {
+// No inferred `Self: Default` bound: serde_derive cannot name a const-generic `Self` there
+// (the impl below is for every size).
+#[serde(deny_unknown_fields, default, bound(deserialize = ""))]
+pub struct LeastSquaresSettings<const P: usize = 4> {
     /// Forgetting factor `alpha` (1/s), >= 0.
     pub alpha: f64,
     /// Normalisation `nu` of `1 + nu tr(Psi^T Gamma Psi)`, >= 0.
@@ -24,15 +28,15 @@ pub struct LeastSquaresSettings {
     pub rho_max: f64,
     /// Rate limit `thetaM` (1/s) on `|D^-1 theta^'|` (12).
     pub rate_limit: f64,
-    /// Parameter scale `D` (kg, N m, N m, N m), each > 0.
+    /// Parameter scale `D` (kg, then N m per joint), each > 0.
     #[serde(with = "vector")]
-    pub scale: ParamVector,
+    pub scale: SVector<f64, P>,
     /// The known parameter box `[theta_min, theta_max]` (kg, N m).
-    pub bounds: ParamBox,
+    pub bounds: ParamBox<P>,
     /// Initial estimate `theta^(0)` (kg, N m), inside `bounds`; the prior of the start from
     /// the holding pressures.
     #[serde(with = "vector")]
-    pub theta0: ParamVector,
+    pub theta0: SVector<f64, P>,
     /// How the estimate starts: at `theta0` (the paper's) or from the holding pressures of the
     /// first sample ([`crate::control::static_start`]).
     pub start: EstimateStart,
@@ -43,10 +47,14 @@ pub struct LeastSquaresSettings {
     pub start_torque_noise: f64,
 }
 
-impl Default for LeastSquaresSettings {
+impl<const P: usize> Default for LeastSquaresSettings<P> {
     /// docs/controller.md, "Default gains and settings": alpha 0.5, nu 0, rho0 1, rho1 1e-7, rhoM 10, thetaM 10,
-    /// D = diag(20, 30, 30, 30), theta1 in [0, 50] kg, theta2 in [-60, 60] N m, theta0 = [10, 0, 0, 0].
+    /// D = diag(20, 30, 30, 30), theta1 in [0, 50] kg, theta2 in [-60, 60] N m, theta0 = [10, 0, 0, 0]
+    /// (for three joints; every joint's torque `Tn_i` alike for `N` joints).
     fn default() -> Self {
+        // The payload mass (kg) first, then one torque (N m) per joint.
+        let per_param =
+            |mass: f64, torque: f64| SVector::from_fn(|i, _| if i == 0 { mass } else { torque });
         Self {
             alpha: 0.5,
             nu: 0.0,
@@ -54,12 +62,12 @@ impl Default for LeastSquaresSettings {
             rho1: 1e-7,
             rho_max: 10.0,
             rate_limit: 10.0,
-            scale: ParamVector::new(20.0, 30.0, 30.0, 30.0),
+            scale: per_param(20.0, 30.0),
             bounds: ParamBox {
-                min: ParamVector::new(0.0, -60.0, -60.0, -60.0),
-                max: ParamVector::new(50.0, 60.0, 60.0, 60.0),
+                min: per_param(0.0, -60.0),
+                max: per_param(50.0, 60.0),
             },
-            theta0: ParamVector::new(10.0, 0.0, 0.0, 0.0),
+            theta0: per_param(10.0, 0.0),
             start: EstimateStart::Theta0,
             start_torque_noise: 1.0,
         }
@@ -72,7 +80,7 @@ impl Default for LeastSquaresSettings {
 /// overflow and from the subnormal range.
 pub const SCALE_SPREAD: f64 = 1e9;
 
-impl LeastSquaresSettings {
+impl<const P: usize> LeastSquaresSettings<P> {
     /// The accepted range of `scale[i]`: the largest bound magnitude of parameter `i` over and
     /// times [`SCALE_SPREAD`] (kg or N m).
     pub fn scale_range(&self, i: usize) -> (f64, f64) {
@@ -105,7 +113,7 @@ impl LeastSquaresSettings {
         }
         check_positive(&f("rate_limit"), self.rate_limit)?;
         self.bounds.validate(&f("bounds"))?;
-        for i in 0..N_PARAMS {
+        for i in 0..P {
             let field = f(&format!("scale[{i}]"));
             check_positive(&field, self.scale[i])?;
             let (lo, hi) = self.scale_range(i);
@@ -118,7 +126,7 @@ impl LeastSquaresSettings {
             0.0,
             MAX_START_TORQUE_NOISE,
         )?;
-        for i in 0..N_PARAMS {
+        for i in 0..P {
             check_range(
                 &f(&format!("theta0[{i}]")),
                 self.theta0[i],

@@ -1,4 +1,5 @@
 use super::*;
+use crate::{JointVector, ParamMatrix, ParamVector};
 
 const DT: f64 = 1e-3;
 
@@ -10,7 +11,7 @@ fn regressor(t: f64, gain: f64) -> Regressor {
         -(15.0 + 4.0 * (2.1 * t).cos()),
         -(7.0 + 3.0 * (3.7 * t).sin()),
     ) * gain;
-    let mut psi = Regressor::zeros();
+    let mut psi = Regressor::<3, 4>::zeros();
     psi.row_mut(0).copy_from(&col.transpose());
     psi.fixed_view_mut::<3, 3>(1, 0)
         .copy_from(&nalgebra::Matrix3::identity());
@@ -45,7 +46,7 @@ fn defaults_are_the_design_values_and_round_trip() {
 
 #[test]
 fn invalid_settings_name_the_field() {
-    let d = LeastSquaresSettings::default();
+    let d = LeastSquaresSettings::<4>::default();
     let cases = [
         (
             LeastSquaresSettings { alpha: -1.0, ..d },
@@ -277,7 +278,7 @@ fn information_form_is_exact_for_a_constant_regressor() {
     for _ in 0..n {
         est.update(&(psi.transpose() * theta), &psi, DT);
     }
-    let psi_n = Regressor::from_fn(|i, j| settings.scale[i] * psi[(i, j)]);
+    let psi_n = Regressor::<3, 4>::from_fn(|i, j| settings.scale[i] * psi[(i, j)]);
     let expected = (ParamMatrix::identity() + psi_n * psi_n.transpose() * (n as f64 * DT))
         .cholesky()
         .unwrap()
@@ -306,7 +307,7 @@ fn a_bad_step_changes_nothing() {
 fn the_scale_stays_within_nine_decades_of_its_box() {
     // The mass box [0, 50] kg admits D in 50e-9 ..= 50e9 kg; outside either end is refused
     // naming the entry and the range.
-    let d = LeastSquaresSettings::default();
+    let d = LeastSquaresSettings::<4>::default();
     let (lo, hi) = d.scale_range(0);
     assert_eq!((lo, hi), (50.0 / SCALE_SPREAD, 50.0 * SCALE_SPREAD));
     for ok in [lo, 20.0, hi] {
