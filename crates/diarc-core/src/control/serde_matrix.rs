@@ -141,6 +141,48 @@ mod tests {
         assert_eq!(back, h);
     }
 
+    #[derive(Debug, PartialEq, Serialize, Deserialize)]
+    struct Sized<const D: usize> {
+        #[serde(with = "super::vector")]
+        v: nalgebra::SVector<f64, D>,
+        #[serde(with = "super::matrix")]
+        m: nalgebra::SMatrix<f64, D, D>,
+    }
+
+    /// Round trip at size `D`, and arrays one shorter or longer refused naming `D`.
+    fn check_size<const D: usize>() {
+        let h = Sized::<D> {
+            v: nalgebra::SVector::from_fn(|i, _| i as f64 - 0.5),
+            m: nalgebra::SMatrix::from_fn(|i, j| (10 * i + j) as f64),
+        };
+        let text = toml::to_string(&h).unwrap();
+        assert_eq!(toml::from_str::<Sized<D>>(&text).unwrap(), h);
+        let numbers = |n: usize| format!("[{}]", vec!["1.0"; n].join(", "));
+        let rows = |r: usize, c: usize| format!("[{}]", vec![numbers(c); r].join(", "));
+        for (v, m) in [
+            (numbers(D - 1), rows(D, D)),
+            (numbers(D + 1), rows(D, D)),
+            (numbers(D), rows(D - 1, D)),
+            (numbers(D), rows(D, D + 1)),
+        ] {
+            let e = toml::from_str::<Sized<D>>(&format!("v = {v}\nm = {m}\n"))
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(&format!("expected {D} elements")), "{e}");
+        }
+        assert!(
+            toml::from_str::<Sized<D>>(&format!("v = {}\nm = {}\n", numbers(D), rows(D, D)))
+                .is_ok()
+        );
+    }
+
+    #[test]
+    fn every_size_round_trips_and_names_the_length_expected() {
+        check_size::<2>();
+        check_size::<5>();
+        check_size::<7>();
+    }
+
     #[test]
     fn wrong_lengths_are_rejected() {
         assert!(

@@ -3,11 +3,12 @@
 //!
 //! At rest (`q' = 0`, `q'' = 0`) the arm equation (1) reduces to `tau = G(q, mL) - Tn`, and with
 //! the payload split (2), `G = Gc + mL GL`, the measured hydraulic torque
-//! `tau = J^T (A1 P1 - A2 P2)` (N m) is linear in `theta = [mL, Tn1, Tn2, Tn3]`:
+//! `tau = J^T (A1 P1 - A2 P2)` (N m) of an arm of `N` joints is linear in
+//! `theta = [mL, Tn_1..Tn_N]` (`P = N + 1` parameters):
 //!
-//! `y = tau - Gc = A theta`, `A = [GL | -I]` (3 x 4).
+//! `y = tau - Gc = A theta`, `A = [GL | -I]` (N x P).
 //!
-//! Three equations cannot fix four parameters (the payload mass and the torques are told apart
+//! `N` equations cannot fix `N + 1` parameters (the payload mass and the torques are told apart
 //! only by motion), so the start is the estimate closest to the prior `theta0` in the
 //! parameter scale `D` that explains the holding torques to within a noise `sigma` (N m):
 //!
@@ -25,8 +26,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::least_squares::LeastSquaresSettings;
-use crate::{JointVector, N_PARAMS, ParamVector};
-use nalgebra::{Matrix3, Matrix3x4};
+use crate::sizes::{Joints, ParamSize};
+use nalgebra::{SMatrix, SVector};
 
 /// How the estimate `theta^` starts (`controller.estimator.start`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -52,16 +53,19 @@ pub const MAX_START_TORQUE_NOISE: f64 = 1e8;
 /// (N m), the payload gravity per kilogram `gl` (N m/kg) and the measured hydraulic joint torque
 /// (N m), with the prior, scale and box of `settings` and the noise
 /// `settings.start_torque_noise` (N m). A parameter the fit pushes out of `settings.bounds` is
-/// held at its bound and the others are fitted again (at most four rounds), so that an empty
+/// held at its bound and the others are fitted again (at most `P` rounds), so that an empty
 /// bucket (`mL` at its lower bound 0) still has its holding torques explained by `Tn`.
-pub fn static_estimate(
-    settings: &LeastSquaresSettings,
-    gc: &JointVector,
-    gl: &JointVector,
-    joint_torque: &JointVector,
-) -> ParamVector {
+pub fn static_estimate<const N: usize, const P: usize>(
+    settings: &LeastSquaresSettings<P>,
+    gc: &SVector<f64, N>,
+    gl: &SVector<f64, N>,
+    joint_torque: &SVector<f64, N>,
+) -> SVector<f64, P>
+where
+    Joints<N>: ParamSize<P>,
+{
     let d = &settings.scale;
-    let a_n = Matrix3x4::from_fn(|r, c| match c {
+    let a_n = SMatrix::<f64, N, P>::from_fn(|r, c| match c {
         0 => gl[r] * d[0],
         _ if c == r + 1 => -d[c],
         _ => 0.0,
@@ -69,14 +73,14 @@ pub fn static_estimate(
     let bounds_n = settings.bounds.scaled_down(d);
     let y = joint_torque - gc;
     let sigma2 = settings.start_torque_noise * settings.start_torque_noise;
-    let mut held = [false; N_PARAMS];
+    let mut held = [false; P];
     let mut prior_n = settings.theta0.component_div(d);
     let mut theta_n = prior_n;
-    for _ in 0..N_PARAMS {
+    for _ in 0..P {
         theta_n = regularised_fit(&a_n, &prior_n, &held, &y, sigma2);
         let inside = bounds_n.clamp(&theta_n);
         let mut changed = false;
-        for i in 0..N_PARAMS {
+        for i in 0..P {
             if !held[i] && inside[i] != theta_n[i] {
                 (held[i], prior_n[i], changed) = (true, inside[i], true);
             }
@@ -95,27 +99,27 @@ pub fn static_estimate(
 
 /// `theta_n = prior_n + A_f^T (A_f A_f^T + sigma^2 I)^-1 (y - A_n prior_n)` with `A_f` the
 /// columns of `a_n` not `held` (the held parameters stay at their prior).
-fn regularised_fit(
-    a_n: &Matrix3x4<f64>,
-    prior_n: &ParamVector,
-    held: &[bool; N_PARAMS],
-    y: &JointVector,
+fn regularised_fit<const N: usize, const P: usize>(
+    a_n: &SMatrix<f64, N, P>,
+    prior_n: &SVector<f64, P>,
+    held: &[bool; P],
+    y: &SVector<f64, N>,
     sigma2: f64,
-) -> ParamVector {
-    let free = Matrix3x4::from_fn(|r, c| if held[c] { 0.0 } else { a_n[(r, c)] });
+) -> SVector<f64, P> {
+    let free = SMatrix::<f64, N, P>::from_fn(|r, c| if held[c] { 0.0 } else { a_n[(r, c)] });
     let residual = y - a_n * prior_n;
-    let normal = free * free.transpose() + Matrix3::identity() * sigma2;
+    let normal = free * free.transpose() + SMatrix::<f64, N, N>::identity() * sigma2;
     // `sigma^2 I` alone makes `normal` positive definite; a failed factorisation (only from
     // overflowed input) keeps the prior.
     let correction = normal
         .cholesky()
         .map(|ch| free.transpose() * ch.solve(&residual))
-        .unwrap_or_else(ParamVector::zeros);
+        .unwrap_or_else(SVector::zeros);
     prior_n + correction
 }
 
 /// Whether every joint speed (rad/s) is at most [`REST_SPEED`].
-pub fn at_rest(q_dot: &JointVector) -> bool {
+pub fn at_rest<const N: usize>(q_dot: &SVector<f64, N>) -> bool {
     q_dot.iter().all(|v| v.abs() <= REST_SPEED)
 }
 

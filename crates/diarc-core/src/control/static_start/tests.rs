@@ -8,6 +8,7 @@ use super::*;
 use crate::arm::payload_split;
 use crate::control::{Controller, ControllerKind, ControllerSettings, Measurement, Reference};
 use crate::plant::Plant;
+use crate::{JointVector, ParamVector};
 
 /// `(Gc, GL)` (N m, N m/kg) of the default arm at `q` (rad).
 fn gravity_split(q: &JointVector) -> (JointVector, JointVector) {
@@ -198,4 +199,68 @@ fn a_moving_first_sample_keeps_theta0() {
         (first[0] - s.estimator.theta0[0]).abs() < 0.1 * (fit[0] - s.estimator.theta0[0]).abs(),
         "{first} vs fit {fit}"
     );
+}
+
+/// The start for an arm of `N` joints at a random rest pose `q` of the chain `arm` under a
+/// random true `theta`: the torques `Tn` it starts at are strictly inside the box (else
+/// `None`), it explains the holding torques to within `1e-6` of the miss of `theta0`, and its
+/// correction of `theta0` is orthogonal (normalised units) to the direction the holding
+/// torques cannot see, `dmL = 1 kg`, `dTn = GL dmL`.
+fn check_any_size<const N: usize, const P: usize>(
+    arm: &crate::arm::ArmModel<N>,
+    seed: u64,
+) -> Option<(f64, f64)>
+where
+    Joints<N>: ParamSize<P>,
+{
+    use crate::arm::random_chain::SplitMix;
+    use crate::control::test_chain::{random_theta, uniform};
+    let mut rng = SplitMix::new(seed);
+    let q = uniform::<N>(&mut rng, -1.5, 1.5);
+    let truth = random_theta::<P>(&mut rng);
+    let s = payload_split(arm, &q, &SVector::zeros());
+    let holding = |theta: &SVector<f64, P>| {
+        s.gc + s.gl * theta[0] - SVector::<f64, N>::from_fn(|i, _| theta[i + 1])
+    };
+    let settings = LeastSquaresSettings::<P> {
+        start_torque_noise: 1e-3,
+        ..Default::default()
+    };
+    let tau = holding(&truth);
+    let start = static_estimate(&settings, &s.gc, &s.gl, &tau);
+    let b = &settings.bounds;
+    if !(0..P).all(|i| start[i] > b.min[i] && start[i] < b.max[i]) {
+        return None;
+    }
+    let miss = (holding(&start) - tau).amax() / (holding(&settings.theta0) - tau).amax().max(1.0);
+    let d = settings.scale;
+    let unseen =
+        SVector::<f64, P>::from_fn(|i, _| if i == 0 { 1.0 } else { s.gl[i - 1] }).component_div(&d);
+    let correction = (start - settings.theta0).component_div(&d);
+    let cosine = unseen.dot(&correction) / (unseen.norm() * correction.norm()).max(1e-300);
+    Some((miss, cosine.abs()))
+}
+
+/// [`check_any_size`] over many rest poses of random chains of two and four joints and of the
+/// excavator; most cases start strictly inside the box.
+#[test]
+fn the_start_explains_the_holding_torques_of_two_and_four_joints() {
+    use crate::control::test_chain::random_arm;
+    let excavator = crate::arm::ArmModel::<4>::excavator();
+    let mut inside = 0;
+    for seed in 0..60u64 {
+        let cases = [
+            check_any_size::<2, 3>(&random_arm::<2>(seed / 10), seed),
+            check_any_size::<4, 5>(&random_arm::<4>(seed / 10), seed),
+            check_any_size::<4, 5>(&excavator, seed),
+        ];
+        for (miss, cosine) in cases.into_iter().flatten() {
+            assert!(
+                miss <= 1e-6 && cosine <= 1e-9,
+                "seed {seed}: miss {miss:e}, cos {cosine:e}"
+            );
+            inside += 1;
+        }
+    }
+    assert!(inside >= 90, "only {inside} of 180 cases inside the box");
 }

@@ -1,5 +1,6 @@
 //! Reference trajectories `qd(t)` with the three derivatives the DIARC law needs: qd', qd'' for
-//! the virtual control (14) and qd''' for `dPLd/dt` in the calculable part (27).
+//! the virtual control (14) and qd''' for `dPLd/dt` in the calculable part (27), for an arm of
+//! `N` joints (default 3).
 //!
 //! Every kind is evaluated in closed form, so [`Trajectory::reference`] is a pure,
 //! allocation-free function of time. Parameters are data (serde, `deny_unknown_fields`);
@@ -15,60 +16,62 @@ pub use quintic::Quintic;
 pub use sinusoid::Sinusoid;
 pub use spline::{SampledTrajectory, SplineBoundary};
 
-use crate::JointVector;
 use crate::error::{ModelError, Num};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// The desired motion at one instant: position and its first three time derivatives.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Reference {
+pub struct Reference<const N: usize = 3> {
     /// Desired joint angles `qd` (rad).
-    pub qd: JointVector,
+    pub qd: SVector<f64, N>,
     /// `qd'` (rad/s).
-    pub qd_dot: JointVector,
+    pub qd_dot: SVector<f64, N>,
     /// `qd''` (rad/s^2).
-    pub qd_ddot: JointVector,
+    pub qd_ddot: SVector<f64, N>,
     /// `qd'''` (rad/s^3).
-    pub qd_dddot: JointVector,
+    pub qd_dddot: SVector<f64, N>,
 }
 
-impl Reference {
+impl<const N: usize> Reference<N> {
     /// Standing still at `q` (all derivatives zero).
-    pub fn at_rest(q: JointVector) -> Self {
+    pub fn at_rest(q: SVector<f64, N>) -> Self {
         Self {
             qd: q,
-            qd_dot: JointVector::zeros(),
-            qd_ddot: JointVector::zeros(),
-            qd_dddot: JointVector::zeros(),
+            qd_dot: SVector::zeros(),
+            qd_ddot: SVector::zeros(),
+            qd_dddot: SVector::zeros(),
         }
     }
 }
 
 /// A reference trajectory: one of the built-in kinds, tagged by `kind` in scenario files.
 ///
-/// The default is the paper's pulse train through `w^3/(s+w)^3` ([`PulseTrain::default`]).
+/// Every joint vector of a trajectory of `N` joints reads from a TOML array of exactly `N`
+/// numbers. The default (three joints) is the paper's pulse train through `w^3/(s+w)^3`
+/// ([`PulseTrain::default`]).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
-pub enum Trajectory {
+pub enum Trajectory<const N: usize = 3> {
     /// Unit pulse train through a third-order filter (the paper's scenario).
-    PulseTrain(PulseTrain),
+    PulseTrain(PulseTrain<N>),
     /// Rest-to-rest quintic between two joint vectors, then hold.
-    Quintic(Quintic),
+    Quintic(Quintic<N>),
     /// `q0 + A sin(2 pi f t + phase)` per joint.
-    Sinusoid(Sinusoid),
+    Sinusoid(Sinusoid<N>),
     /// Cubic spline through user-supplied samples.
-    Sampled(SampledTrajectory),
+    Sampled(SampledTrajectory<N>),
 }
 
-impl Default for Trajectory {
+impl Default for Trajectory<3> {
     fn default() -> Self {
         Self::PulseTrain(PulseTrain::default())
     }
 }
 
-impl Trajectory {
+impl<const N: usize> Trajectory<N> {
     /// The reference at time `t` (s). Pure and allocation-free.
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference(&self, t: f64) -> Reference<N> {
         match self {
             Self::PulseTrain(p) => p.reference(t),
             Self::Quintic(p) => p.reference(t),
@@ -140,8 +143,8 @@ pub(crate) mod test_support {
 
     /// Each derivative agrees with a central finite difference of the one below it, at `t`.
     /// `h` is the difference step (s); the tolerance is relative to the derivative's size.
-    pub fn assert_derivatives_match_finite_differences(
-        traj: &Trajectory,
+    pub fn assert_derivatives_match_finite_differences<const N: usize>(
+        traj: &Trajectory<N>,
         t: f64,
         h: f64,
         tol: f64,
@@ -167,7 +170,7 @@ pub(crate) mod test_support {
     }
 
     /// No jump in qd, qd', qd'' across `t` (qd''' may jump at pulse edges, knots and ends).
-    pub fn assert_c2_at(traj: &Trajectory, t: f64, tol: f64) {
+    pub fn assert_c2_at<const N: usize>(traj: &Trajectory<N>, t: f64, tol: f64) {
         let (a, b) = (traj.reference(t - 1e-9), traj.reference(t + 1e-9));
         for (name, x, y) in [
             ("qd", a.qd, b.qd),
@@ -181,6 +184,9 @@ pub(crate) mod test_support {
         }
     }
 }
+
+#[cfg(test)]
+mod n_joint_tests;
 
 #[cfg(test)]
 mod tests {

@@ -15,6 +15,7 @@ use super::{Reference, check_finite_vector};
 use crate::JointVector;
 use crate::control::serde_matrix::vector;
 use crate::error::{ModelError, check_positive};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// Edges older than this many filter time constants `1/w` are treated as settled.
@@ -23,20 +24,20 @@ const SETTLED: f64 = 60.0;
 /// Pulse train through `w^3/(s+w)^3` (the paper's trajectory; defaults in docs/model.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct PulseTrain {
+pub struct PulseTrain<const N: usize = 3> {
     /// Rest position `q0` (rad).
     #[serde(with = "vector")]
-    pub offset: JointVector,
+    pub offset: SVector<f64, N>,
     /// Pulse amplitude `A` per joint (rad).
     #[serde(with = "vector")]
-    pub amplitude: JointVector,
+    pub amplitude: SVector<f64, N>,
     /// Pulse period `T` (s); the pulse is high for the first half of each period.
     pub period: f64,
     /// Filter bandwidth `w` (rad/s) of `w^3/(s+w)^3`.
     pub bandwidth: f64,
 }
 
-impl Default for PulseTrain {
+impl Default for PulseTrain<3> {
     /// `q0 = [0, 0.35, -1.4]` rad, `A = [0.2, 0.15, 0.2]` rad, `T = 8` s, `w = 3` rad/s.
     fn default() -> Self {
         Self {
@@ -61,11 +62,11 @@ fn step_response(w: f64, r: f64) -> [f64; 4] {
     ]
 }
 
-impl PulseTrain {
+impl<const N: usize> PulseTrain<N> {
     /// Build and validate.
     pub fn new(
-        offset: JointVector,
-        amplitude: JointVector,
+        offset: SVector<f64, N>,
+        amplitude: SVector<f64, N>,
         period: f64,
         bandwidth: f64,
     ) -> Result<Self, ModelError> {
@@ -112,7 +113,7 @@ impl PulseTrain {
     }
 
     /// The reference at `t` (s): `qd = q0 + A F[p]`, derivatives `A F[p]^(n)`.
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference(&self, t: f64) -> Reference<N> {
         let [f, f1, f2, f3] = self.filtered_pulse(t);
         Reference {
             qd: self.offset + self.amplitude * f,

@@ -6,32 +6,32 @@
 //! qd''' jumps by `60 (q_b - q_a)/D^3` at both ends.
 
 use super::{Reference, check_finite_vector};
-use crate::JointVector;
 use crate::control::serde_matrix::vector;
 use crate::error::{ModelError, check_finite, check_positive};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// Quintic from `start` to `end` over `duration` seconds beginning at `start_time`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Quintic {
+pub struct Quintic<const N: usize = 3> {
     /// Initial joint angles (rad), held before `start_time`.
     #[serde(with = "vector")]
-    pub start: JointVector,
+    pub start: SVector<f64, N>,
     /// Final joint angles (rad), held after `start_time + duration`.
     #[serde(with = "vector")]
-    pub end: JointVector,
+    pub end: SVector<f64, N>,
     /// When the motion begins (s).
     pub start_time: f64,
     /// Length of the motion `D` (s), > 0.
     pub duration: f64,
 }
 
-impl Quintic {
+impl<const N: usize> Quintic<N> {
     /// Build and validate.
     pub fn new(
-        start: JointVector,
-        end: JointVector,
+        start: SVector<f64, N>,
+        end: SVector<f64, N>,
         start_time: f64,
         duration: f64,
     ) -> Result<Self, ModelError> {
@@ -55,7 +55,7 @@ impl Quintic {
     }
 
     /// The reference at `t` (s).
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference(&self, t: f64) -> Reference<N> {
         let d = self.duration;
         let sigma = (t - self.start_time) / d;
         if sigma < 0.0 {
@@ -84,6 +84,7 @@ mod tests {
     use super::super::Trajectory;
     use super::super::test_support::*;
     use super::*;
+    use crate::JointVector;
 
     fn example() -> Quintic {
         Quintic::new(

@@ -3,37 +3,37 @@
 //! Smooth everywhere; note it does not start at rest unless `A_i cos(phi_i) f_i = 0`.
 
 use super::{Reference, check_finite_vector};
-use crate::JointVector;
 use crate::control::serde_matrix::vector;
 use crate::error::{ModelError, check_range};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
 
 /// `q0 + A sin(2 pi f t + phase)`, all per joint.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Sinusoid {
+pub struct Sinusoid<const N: usize = 3> {
     /// Centre `q0` (rad).
     #[serde(with = "vector")]
-    pub offset: JointVector,
+    pub offset: SVector<f64, N>,
     /// Amplitude `A` (rad).
     #[serde(with = "vector")]
-    pub amplitude: JointVector,
+    pub amplitude: SVector<f64, N>,
     /// Frequency `f` (Hz), >= 0.
     #[serde(with = "vector")]
-    pub frequency: JointVector,
+    pub frequency: SVector<f64, N>,
     /// Phase `phi` (rad).
     #[serde(with = "vector")]
-    pub phase: JointVector,
+    pub phase: SVector<f64, N>,
 }
 
-impl Sinusoid {
+impl<const N: usize> Sinusoid<N> {
     /// Build and validate.
     pub fn new(
-        offset: JointVector,
-        amplitude: JointVector,
-        frequency: JointVector,
-        phase: JointVector,
+        offset: SVector<f64, N>,
+        amplitude: SVector<f64, N>,
+        frequency: SVector<f64, N>,
+        phase: SVector<f64, N>,
     ) -> Result<Self, ModelError> {
         let s = Self {
             offset,
@@ -62,7 +62,7 @@ impl Sinusoid {
     }
 
     /// The reference at `t` (s).
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference(&self, t: f64) -> Reference<N> {
         let w = self.frequency * TAU;
         let arg = (w * t) + self.phase;
         let (s, c) = (arg.map(f64::sin), arg.map(f64::cos));
@@ -85,6 +85,7 @@ mod tests {
     use super::super::Trajectory;
     use super::super::test_support::*;
     use super::*;
+    use crate::JointVector;
 
     #[test]
     fn derivatives_match_finite_differences() {

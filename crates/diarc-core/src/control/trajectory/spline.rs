@@ -15,8 +15,9 @@
 //! Evaluation is a binary search and a few multiply-adds: no allocation.
 
 use super::Reference;
-use crate::JointVector;
+use crate::control::serde_matrix::vector;
 use crate::error::{ModelError, Num, check_finite};
+use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 /// End condition of the spline.
@@ -30,54 +31,60 @@ pub enum SplineBoundary {
     Natural,
 }
 
+/// One sample's joint angles (rad): a TOML array of exactly `N` numbers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(transparent)]
+struct SampleRow<const N: usize>(#[serde(with = "vector")] SVector<f64, N>);
+
 /// Serialised form: the samples and the end condition (coefficients are rebuilt on load).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct SampledSpec {
+struct SampledSpec<const N: usize> {
     times: Vec<f64>,
-    positions: Vec<[f64; 3]>,
+    positions: Vec<SampleRow<N>>,
     #[serde(default)]
     boundary: SplineBoundary,
 }
 
-/// A cubic-spline reference through sorted samples (owns its samples; evaluation never allocates).
+/// A cubic-spline reference through sorted samples of `N` joint angles (owns its samples;
+/// evaluation never allocates).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(try_from = "SampledSpec", into = "SampledSpec")]
-pub struct SampledTrajectory {
+#[serde(try_from = "SampledSpec<N>", into = "SampledSpec<N>")]
+pub struct SampledTrajectory<const N: usize = 3> {
     times: Vec<f64>,
-    positions: Vec<JointVector>,
+    positions: Vec<SVector<f64, N>>,
     /// Knot second derivatives `M_k` (rad/s^2).
-    second: Vec<JointVector>,
+    second: Vec<SVector<f64, N>>,
     boundary: SplineBoundary,
 }
 
-impl TryFrom<SampledSpec> for SampledTrajectory {
+impl<const N: usize> TryFrom<SampledSpec<N>> for SampledTrajectory<N> {
     type Error = ModelError;
-    fn try_from(s: SampledSpec) -> Result<Self, ModelError> {
+    fn try_from(s: SampledSpec<N>) -> Result<Self, ModelError> {
         Self::new(
             s.times,
-            s.positions.into_iter().map(JointVector::from).collect(),
+            s.positions.into_iter().map(|p| p.0).collect(),
             s.boundary,
         )
     }
 }
 
-impl From<SampledTrajectory> for SampledSpec {
-    fn from(s: SampledTrajectory) -> Self {
+impl<const N: usize> From<SampledTrajectory<N>> for SampledSpec<N> {
+    fn from(s: SampledTrajectory<N>) -> Self {
         Self {
             times: s.times,
-            positions: s.positions.iter().map(|p| [p.x, p.y, p.z]).collect(),
+            positions: s.positions.into_iter().map(SampleRow).collect(),
             boundary: s.boundary,
         }
     }
 }
 
-impl SampledTrajectory {
+impl<const N: usize> SampledTrajectory<N> {
     /// Build from at least two samples with strictly increasing finite times (s) and finite
     /// positions (rad).
     pub fn new(
         times: Vec<f64>,
-        positions: Vec<JointVector>,
+        positions: Vec<SVector<f64, N>>,
         boundary: SplineBoundary,
     ) -> Result<Self, ModelError> {
         let field = "trajectory.sampled";
@@ -129,7 +136,7 @@ impl SampledTrajectory {
     }
 
     /// Sample positions (rad).
-    pub fn positions(&self) -> &[JointVector] {
+    pub fn positions(&self) -> &[SVector<f64, N>] {
         &self.positions
     }
 
@@ -139,7 +146,7 @@ impl SampledTrajectory {
     }
 
     /// Velocity of the spline at knot `k` (rad/s), from interval `k` (or `k - 1` at the end).
-    fn knot_velocity(&self, k: usize) -> JointVector {
+    fn knot_velocity(&self, k: usize) -> SVector<f64, N> {
         let (t, q, m) = (&self.times, &self.positions, &self.second);
         if k + 1 < t.len() {
             let h = t[k + 1] - t[k];
@@ -151,7 +158,7 @@ impl SampledTrajectory {
     }
 
     /// The reference at `t` (s).
-    pub fn reference(&self, t: f64) -> Reference {
+    pub fn reference(&self, t: f64) -> Reference<N> {
         let (ts, q, m) = (&self.times, &self.positions, &self.second);
         let n = ts.len();
         let outside = if t < ts[0] {
@@ -163,7 +170,7 @@ impl SampledTrajectory {
         };
         if let Some(k) = outside {
             let v = match self.boundary {
-                SplineBoundary::Rest => JointVector::zeros(), // zero by construction: hold exactly
+                SplineBoundary::Rest => SVector::zeros(), // zero by construction: hold exactly
                 SplineBoundary::Natural => self.knot_velocity(k),
             };
             let mut r = Reference::at_rest(q[k] + v * (t - ts[k]));
@@ -190,16 +197,16 @@ impl SampledTrajectory {
 /// Knot second derivatives `M` of the cubic spline: the tridiagonal system
 /// `h_{k-1} M_{k-1} + 2 (h_{k-1} + h_k) M_k + h_k M_{k+1} = 6 (slope_k - slope_{k-1})` with the
 /// end rows of `boundary`, solved by the Thomas algorithm (the matrix is diagonally dominant).
-fn solve_second_derivatives(
+fn solve_second_derivatives<const N: usize>(
     t: &[f64],
-    q: &[JointVector],
+    q: &[SVector<f64, N>],
     boundary: SplineBoundary,
-) -> Vec<JointVector> {
+) -> Vec<SVector<f64, N>> {
     let n = t.len();
     let h = |k: usize| t[k + 1] - t[k];
     let slope = |k: usize| (q[k + 1] - q[k]) / h(k);
     let (mut sub, mut diag, mut sup) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    let mut rhs = vec![JointVector::zeros(); n];
+    let mut rhs = vec![SVector::<f64, N>::zeros(); n];
     for k in 1..n - 1 {
         (sub[k], diag[k], sup[k]) = (h(k - 1), 2.0 * (h(k - 1) + h(k)), h(k));
         rhs[k] = (slope(k) - slope(k - 1)) * 6.0;

@@ -1,6 +1,7 @@
 use super::super::Trajectory;
 use super::super::test_support::*;
 use super::*;
+use crate::JointVector;
 
 fn samples(boundary: SplineBoundary) -> SampledTrajectory {
     let times: Vec<f64> = (0..12)
