@@ -26,6 +26,8 @@ pub(crate) mod serde_array;
 pub(crate) mod serde_matrix;
 pub mod settings;
 pub mod static_start;
+#[cfg(test)]
+pub(crate) mod test_chain;
 pub mod trajectory;
 
 pub use diarc::{DiarcController, DiarcGains, GradientSettings};
