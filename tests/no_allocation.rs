@@ -131,7 +131,10 @@ fn control_step_does_not_allocate_for_two_three_and_four_joints() {
     );
     for (n, counts) in [(2, two), (3, three), (4, four)] {
         for (kind, count) in counts {
-            assert_eq!(count, 0, "N = {n}, {kind:?}: {count} allocations over 2,000 steps");
+            assert_eq!(
+                count, 0,
+                "N = {n}, {kind:?}: {count} allocations over 2,000 steps"
+            );
         }
     }
 }

@@ -36,7 +36,7 @@ impl<const N: usize> Measurement<N> {
 
 /// Internal signals of one control step (zero where a controller has no such signal), for `N`
 /// joints and `P = N + 1` parameters.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControlDiagnostics<const N: usize = 3, const P: usize = 4> {
     /// Tracking error `z1 = q - qd` (rad).
     pub z1: SVector<f64, N>,
@@ -74,13 +74,49 @@ pub struct ControlDiagnostics<const N: usize = 3, const P: usize = 4> {
     pub non_finite_input: bool,
 }
 
+/// All zero and false (what [`Default`] derives for fixed sizes, for every `N` and `P`).
+impl<const N: usize, const P: usize> Default for ControlDiagnostics<N, P> {
+    fn default() -> Self {
+        let zero = SVector::zeros();
+        Self {
+            z1: zero,
+            z2: zero,
+            z3: zero,
+            pld: zero,
+            pld_robust: zero,
+            qld: zero,
+            qld_robust: zero,
+            command_unsaturated: zero,
+            theta_hat: SVector::zeros(),
+            theta_hat_rate: SVector::zeros(),
+            gamma_min_eigenvalue: 0.0,
+            gamma_max_eigenvalue: 0.0,
+            resets: 0,
+            saturated: false,
+            projection_active: false,
+            rate_limited: false,
+            non_finite_input: false,
+        }
+    }
+}
+
 /// The result of one control step.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ControlOutput<const N: usize = 3, const P: usize = 4> {
     /// Valve command `u` (V), saturated to the valve's range.
     pub command: SVector<f64, N>,
     /// Internal signals.
     pub diagnostics: ControlDiagnostics<N, P>,
+}
+
+/// A closed valve and zero diagnostics.
+impl<const N: usize, const P: usize> Default for ControlOutput<N, P> {
+    fn default() -> Self {
+        Self {
+            command: SVector::zeros(),
+            diagnostics: ControlDiagnostics::default(),
+        }
+    }
 }
 
 /// A sampled-data controller of an arm of `N` joints (`P = N + 1` parameters).

@@ -17,7 +17,7 @@ use crate::sizes::{Joints, ParamSize};
 
 /// PID gains per joint, for `N` joints.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(deny_unknown_fields, default, bound(deserialize = ""))]
 pub struct PidGains<const N: usize = 3> {
     /// Proportional gain (V/rad).
     #[serde(with = "crate::control::serde_array")]

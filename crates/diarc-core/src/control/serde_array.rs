@@ -31,11 +31,16 @@ mod tests {
 
     #[test]
     fn arrays_round_trip_and_a_wrong_length_names_the_count() {
-        let g = Gains { k: [1.5, -2.0, 3.0, 4.25] };
+        let g = Gains {
+            k: [1.5, -2.0, 3.0, 4.25],
+        };
         let text = toml::to_string(&g).unwrap();
         assert_eq!(toml::from_str::<Gains<4>>(&text).unwrap(), g);
         let err = toml::from_str::<Gains<3>>(&text).unwrap_err().to_string();
-        assert!(err.contains("invalid length 4, expected 3 numbers"), "{err}");
+        assert!(
+            err.contains("invalid length 4, expected 3 numbers"),
+            "{err}"
+        );
         let one: Gains<1> = toml::from_str("k = [7.0]").unwrap();
         assert_eq!(one.k, [7.0]);
     }

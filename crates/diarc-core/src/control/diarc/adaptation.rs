@@ -6,8 +6,8 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::beta::{
-    BetaBox, BetaVector, adj_degree, beta_len, beta_of_theta, beta_scale, block_start,
-    det_degree, theta_part,
+    BetaBox, BetaVector, adj_degree, beta_len, beta_of_theta, beta_scale, block_start, det_degree,
+    theta_part,
 };
 use crate::control::least_squares::{LeastSquares, LeastSquaresSettings};
 use crate::control::regression::{FilteredRegressor, RegressionInputs};
@@ -17,7 +17,7 @@ use crate::sizes::{Joints, ParamSize};
 /// Gains of the direct (gradient) adaptation of the overparametrised `beta` (23),
 /// `beta^' = Proj(sat(Gamma tau))` with `tau = E phi2^T z2 + phi3^T z3` (17), (31).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(deny_unknown_fields, default, bound(deserialize = ""))]
 pub struct GradientSettings<const P: usize = 4> {
     /// Gains of the entries of `beta` that are `theta` itself, `[mL, Tn1, .., TnN]`, in
     /// physical units (the rate, kg/s or N m/s, per unit of the adaptation function). An entry
@@ -65,7 +65,10 @@ pub(crate) struct GradientAdaptation {
 }
 
 impl GradientAdaptation {
-    fn new<const P: usize>(settings: &GradientSettings<P>, estimator: &LeastSquaresSettings<P>) -> Self {
+    fn new<const P: usize>(
+        settings: &GradientSettings<P>,
+        estimator: &LeastSquaresSettings<P>,
+    ) -> Self {
         let n = P - 1;
         let s1 = estimator.scale[0];
         let g = settings.gamma;

@@ -79,7 +79,13 @@ pub(crate) fn beta_of_theta<const P: usize>(theta: &SVector<f64, P>) -> BetaVect
 /// with `theta = E^T beta(theta)`).
 pub(crate) fn theta_part<const P: usize>(beta: &BetaVector) -> SVector<f64, P> {
     let n = joints_of(P);
-    SVector::from_fn(|i, _| if i == 0 { beta[0] } else { beta[block_start(n, 0) + i - 1] })
+    SVector::from_fn(|i, _| {
+        if i == 0 {
+            beta[0]
+        } else {
+            beta[block_start(n, 0) + i - 1]
+        }
+    })
 }
 
 /// `E theta`: a vector in `theta` coordinates placed on `theta`'s entries of `beta` (the others

@@ -28,7 +28,12 @@ fn degrees<const N: usize>(seed: u64) -> (usize, usize, f64) {
     // mL in units of tr(Mc) / tr(ML), so every coefficient is of comparable size.
     let unit = s.mc.trace() / s.ml.trace();
     let d = determinant_coefficients(&s.mc, &s.ml);
-    let det = [d.ic, d.is1 * unit, d.is2 * unit.powi(2), d.is3 * unit.powi(3)];
+    let det = [
+        d.ic,
+        d.is1 * unit,
+        d.is2 * unit.powi(2),
+        d.is3 * unit.powi(3),
+    ];
     let a = adjugate_coefficients(&s.mc, &s.ml);
     let adj = [
         amax(&a.adj_mc),
@@ -51,7 +56,12 @@ fn check_degrees<const N: usize>(seed: u64) -> Result<(), TestCaseError> {
     prop_assert_eq!(beta_len(N), di + (da + 1) * N);
     prop_assert!(beta_len(N) <= MAX_BETA && beta_len(N) <= 3 + 4 * N);
     if N >= 4 {
-        prop_assert!(annihilated <= 1e-8, "N = {}: |A3 nL| = {:e}", N, annihilated);
+        prop_assert!(
+            annihilated <= 1e-8,
+            "N = {}: |A3 nL| = {:e}",
+            N,
+            annihilated
+        );
     }
     Ok(())
 }
@@ -64,7 +74,13 @@ where
     Joints<N>: ParamSize<P>,
 {
     let mut rng = SplitMix::new(seed);
-    let lo = SVector::<f64, P>::from_fn(|i, _| if i == 0 { rng.uniform(0.0, 5.0) } else { rng.uniform(-60.0, 0.0) });
+    let lo = SVector::<f64, P>::from_fn(|i, _| {
+        if i == 0 {
+            rng.uniform(0.0, 5.0)
+        } else {
+            rng.uniform(-60.0, 0.0)
+        }
+    });
     let hi = lo + uniform::<P>(&mut rng, 0.5, 60.0);
     let bb = BetaBox::from_theta_box(&lo, &hi);
     prop_assert_eq!(bb.len, beta_len(N));

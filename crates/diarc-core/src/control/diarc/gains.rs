@@ -13,7 +13,7 @@ use crate::error::{ModelError, check_positive, check_range};
 /// scenario to tune, not a design for that arm. Robust terms used: `J^T PLds = -Ks2 z2` satisfies (18) when
 /// `Ks2 >= h2^2 / (4 eps2)`; `I^ be QLds = -ks3 I^ z3` satisfies (32)(ii) for any `ks3 >= 0`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
+#[serde(deny_unknown_fields, default, bound(deserialize = ""))]
 pub struct DiarcGains<const N: usize = 3> {
     /// `k1` (1/s): `z2 = z1' + k1 z1`.
     #[serde(with = "crate::control::serde_array")]

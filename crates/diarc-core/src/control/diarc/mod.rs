@@ -22,9 +22,9 @@ mod beta;
 mod desired_force;
 mod flow_command;
 mod gains;
-mod phi3;
 #[cfg(test)]
 mod n_joint_support;
+mod phi3;
 
 pub use adaptation::GradientSettings;
 pub use gains::DiarcGains;

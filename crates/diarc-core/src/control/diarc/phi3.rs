@@ -29,9 +29,7 @@
 use nalgebra::{SMatrix, SVector};
 use num_dual::Dual64;
 
-use super::beta::{
-    BetaVector, MAX_BETA, adj_degree, block_start, det_degree, embed_theta,
-};
+use super::beta::{BetaVector, MAX_BETA, adj_degree, block_start, det_degree, embed_theta};
 use super::desired_force::pld_velocity_jacobian;
 use super::gains::DiarcGains;
 use crate::arm::{PayloadSplit, adjugate_coefficients, determinant_coefficients};

@@ -35,9 +35,14 @@ fn in_box<const P: usize>(t: &SVector<f64, P>) -> SVector<f64, P> {
 }
 
 /// `|M|` and `M^-1 b` by nalgebra's pivoted LU on the dynamically sized copy of `m`.
-fn lu_det_solve<const N: usize>(m: &SMatrix<f64, N, N>, b: &SVector<f64, N>) -> (f64, SVector<f64, N>) {
+fn lu_det_solve<const N: usize>(
+    m: &SMatrix<f64, N, N>,
+    b: &SVector<f64, N>,
+) -> (f64, SVector<f64, N>) {
     let lu = DMatrix::from_fn(N, N, |r, c| m[(r, c)]).lu();
-    let x = lu.solve(&DVector::from_fn(N, |r, _| b[r])).expect("M invertible");
+    let x = lu
+        .solve(&DVector::from_fn(N, |r, _| b[r]))
+        .expect("M invertible");
     (lu.determinant(), SVector::from_fn(|r, _| x[r]))
 }
 
@@ -101,7 +106,13 @@ where
         &(cc + cl * theta_hat[0]),
         &guarded_moment_arms(&geometry, &q),
     );
-    let phi3 = bm.phi3(&w_cmd, &(pld_rate - pv * q_ddot_hat), &pv, &joint_torque, &z3);
+    let phi3 = bm.phi3(
+        &w_cmd,
+        &(pld_rate - pv * q_ddot_hat),
+        &pv,
+        &joint_torque,
+        &z3,
+    );
 
     // The truth: I, I', q'' and PLd' from the true model (LU solve and determinant, dual pass).
     let m_true = split.mass_matrix(theta[0]);
@@ -110,7 +121,9 @@ where
     let (det_true, q_ddot) = lu_det_solve(&m_true, &rhs);
     // I' along q': the determinant of the dual mass matrix (its rate along q' as derivative).
     let det_rate_true = determinant(&split_dual.mass_matrix(Dual64::from(theta[0]))).eps;
-    let pld_rate_true = step_one(arm, &geometry, &gains, &inputs(&q_ddot)).pld.map(|d| d.eps);
+    let pld_rate_true = step_one(arm, &geometry, &gains, &inputs(&q_ddot))
+        .pld
+        .map(|d| d.eps);
     let residual = j.component_mul(&z2) + w_cmd * det_true - pld_rate_true * det_true
         + z3 * (0.5 * det_rate_true)
         + k3z3 * ic;
@@ -151,7 +164,13 @@ where
         + SVector::<f64, N>::from_fn(|i, _| theta[1 + i]);
     let (det, direct) = lu_det_solve(&m, &rhs);
     let det_rate = determinant(&split_dual.mass_matrix(Dual64::from(theta[0]))).eps;
-    prop_assert!((bm.det(&beta) - det).abs() <= 1e-9 * det, "N = {}: I^ {} vs {}", N, bm.det(&beta), det);
+    prop_assert!(
+        (bm.det(&beta) - det).abs() <= 1e-9 * det,
+        "N = {}: I^ {} vs {}",
+        N,
+        bm.det(&beta),
+        det
+    );
     prop_assert!(
         (bm.det_rate(&beta) - det_rate).abs() <= 1e-6 * (det_rate.abs() + det),
         "N = {}: I^' {} vs {}",

@@ -85,7 +85,13 @@ where
     let minus = step_one(arm, &geometry, &gains, &inputs_at(-eps, &base, &dir)).pld;
     let fd = (plus - minus) / (2.0 * eps);
     let scale = 1.0 + exact.norm();
-    prop_assert!((exact - fd).norm() <= 1e-5 * scale, "N = {}: dual {} vs central difference {}", N, exact, fd);
+    prop_assert!(
+        (exact - fd).norm() <= 1e-5 * scale,
+        "N = {}: dual {} vs central difference {}",
+        N,
+        exact,
+        fd
+    );
     let plain = step_one(arm, &geometry, &gains, &base).pld;
     prop_assert!((full.pld.map(|d| d.re) - plain).norm() <= 1e-12 * (1.0 + plain.norm()));
     // The controller's pass (the model split with its rates along q' at q'' = 0, and
@@ -94,9 +100,16 @@ where
     let trig = crate::arm::JointTrig::new(&base.q);
     let (split, _, kin_rate) = crate::arm::payload_split_rate(arm, &trig, &base.q_dot);
     let j = super::desired_force::guarded_moment_arms(&geometry, &dual.q);
-    let seeded = super::desired_force::step_one_split_seed(arm, &gains, &dual, &split, &kin_rate, &j);
+    let seeded =
+        super::desired_force::step_one_split_seed(arm, &gains, &dual, &split, &kin_rate, &j);
     let (se, fe) = (seeded.pld.map(|d| d.eps), exact);
-    prop_assert!((se - fe).norm() <= 1e-10 * (1.0 + fe.norm()), "N = {}: split seed {} vs full {}", N, se, fe);
+    prop_assert!(
+        (se - fe).norm() <= 1e-10 * (1.0 + fe.norm()),
+        "N = {}: split seed {} vs full {}",
+        N,
+        se,
+        fe
+    );
     prop_assert!((seeded.pld.map(|d| d.re) - plain).norm() <= 1e-12 * (1.0 + plain.norm()));
     Ok(())
 }
@@ -130,8 +143,11 @@ fn measurement_near<const N: usize>(q: SVector<f64, N>, seed: u64) -> Measuremen
 /// Every controller kind builds on the arm, and over 20 samples tracking a nearby reference
 /// returns a finite command within the valve's range with finite diagnostics; a non-finite
 /// measurement closes the valves.
-fn check_every_kind<const N: usize, const P: usize>(arm: &ArmModel<N>, h: &HydraulicParams<N>, q: SVector<f64, N>)
-where
+fn check_every_kind<const N: usize, const P: usize>(
+    arm: &ArmModel<N>,
+    h: &HydraulicParams<N>,
+    q: SVector<f64, N>,
+) where
     Joints<N>: ParamSize<P>,
 {
     for kind in ControllerKind::ALL {
@@ -139,37 +155,54 @@ where
             kind,
             ..ControllerSettings::for_joints()
         };
-        let mut ctrl = settings.build(arm, h).unwrap_or_else(|e| panic!("N = {N}, {kind}: {e}"));
+        let mut ctrl = settings
+            .build(arm, h)
+            .unwrap_or_else(|e| panic!("N = {N}, {kind}: {e}"));
         let r = Reference::at_rest(q.add_scalar(0.01));
         for k in 0..20 {
             let out = ctrl.step(&measurement_near(q, k), &r, k as f64 * 1e-3);
             let d = &out.diagnostics;
             assert!(!d.non_finite_input, "N = {N}, {kind}: step {k} flagged");
             assert!(
-                out.command.iter().all(|u| u.is_finite() && u.abs() <= h.input_saturation),
+                out.command
+                    .iter()
+                    .all(|u| u.is_finite() && u.abs() <= h.input_saturation),
                 "N = {N}, {kind}: u = {}",
                 out.command
             );
             let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-            assert!(finite(d.z2.as_slice()) && finite(d.z3.as_slice()) && finite(d.theta_hat.as_slice()));
+            assert!(
+                finite(d.z2.as_slice())
+                    && finite(d.z3.as_slice())
+                    && finite(d.theta_hat.as_slice())
+            );
             assert_eq!(d.theta_hat.len(), N + 1);
         }
         let mut bad = measurement_near(q, 99);
         bad.p_cap[N - 1] = f64::NAN;
         let out = ctrl.step(&bad, &r, 0.1);
-        assert!(out.diagnostics.non_finite_input && out.command == SVector::zeros());
+        assert!(out.diagnostics.non_finite_input && out.command == SVector::<f64, N>::zeros());
     }
 }
 
 #[test]
 fn every_controller_kind_gives_a_finite_command_for_every_joint_count() {
     let mut rng = SplitMix::new(20261217);
-    check_every_kind::<3, _>(&ArmModel::default_arm(), &HydraulicParams::default_arm(), JointVector::new(0.0, 0.35, -1.4));
+    check_every_kind::<3, _>(
+        &ArmModel::default_arm(),
+        &HydraulicParams::default_arm(),
+        JointVector::new(0.0, 0.35, -1.4),
+    );
     let excavator = ArmModel::<4>::excavator();
     let mid = (excavator.lower_limits() + excavator.upper_limits()) * 0.5;
     check_every_kind::<4, _>(&excavator, &HydraulicParams::<4>::excavator(), mid);
     for seed in [1, 2, 3] {
-        let (a2, a3, a4, a5) = (chain::<2>(seed), chain::<3>(seed), chain::<4>(seed), chain::<5>(seed));
+        let (a2, a3, a4, a5) = (
+            chain::<2>(seed),
+            chain::<3>(seed),
+            chain::<4>(seed),
+            chain::<5>(seed),
+        );
         check_every_kind::<2, _>(&a2, &hydraulics_for(&a2), pose(&mut rng, 0.2));
         check_every_kind::<3, _>(&a3, &hydraulics_for(&a3), pose(&mut rng, 0.2));
         check_every_kind::<4, _>(&a4, &hydraulics_for(&a4), pose(&mut rng, 0.2));
