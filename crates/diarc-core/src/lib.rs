@@ -47,6 +47,7 @@ pub mod error;
 pub mod hydraulics;
 pub mod plant;
 pub mod scalar;
+pub mod sizes;
 
 pub use error::ModelError;
 
