@@ -40,13 +40,15 @@ pub use model::{ArmJoint, ArmModel, DEFAULT_ARM_URDF, EXCAVATOR_URDF, LinkInerti
 pub use payload::{PayloadSplit, payload_split};
 pub(crate) use payload::{coriolis_split, payload_split_rate};
 
+/// Random serial chains of 1..=6 joints as URDF text, for tests (cargo feature `testing`).
+#[cfg(any(test, feature = "testing"))]
+pub mod random_chain;
+
 #[cfg(test)]
 mod dynamics_tests;
 #[cfg(test)]
 mod excavator_tests;
 #[cfg(test)]
 mod n_joint_tests;
-#[cfg(test)]
-mod random_chain;
 #[cfg(test)]
 mod urdf_tests;

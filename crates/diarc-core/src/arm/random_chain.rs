@@ -3,12 +3,15 @@
 //! distributions (so the principal moments obey the triangle inequality), joint origins with
 //! random `xyz` (m) and `rpy` (rad), random unit axes, and fixed joints in between (some
 //! carrying mass). The payload frame `tip` hangs off the last link by a fixed joint.
+//!
+//! Test support, not library API: compiled for this crate's tests and, with the cargo feature
+//! `testing`, for the workspace's tests and benches.
 
 /// A small deterministic generator (SplitMix64), so one proptest seed gives one chain.
-pub(crate) struct SplitMix(u64);
+pub struct SplitMix(u64);
 
 impl SplitMix {
-    pub(crate) fn new(seed: u64) -> Self {
+    pub fn new(seed: u64) -> Self {
         Self(seed)
     }
 
@@ -21,7 +24,7 @@ impl SplitMix {
     }
 
     /// Uniform in `[lo, hi)`.
-    pub(crate) fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
+    pub fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
         let unit = (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64;
         lo + (hi - lo) * unit
     }
@@ -84,7 +87,7 @@ fn fixed_joint(rng: &mut SplitMix, name: &str, parent: &str, child: &str) -> Str
 }
 
 /// A random serial chain of `n` revolute joints `j1..jn` from `base` to the payload frame `tip`.
-pub(crate) fn random_chain_urdf(n: usize, rng: &mut SplitMix) -> String {
+pub fn random_chain_urdf(n: usize, rng: &mut SplitMix) -> String {
     let mut xml = String::from(r#"<robot name="random_chain"><link name="base"/>"#);
     let mut parent = "base".to_string();
     for i in 1..=n {

@@ -3,13 +3,18 @@
 //! cap chamber is the higher one when the holding force exceeds `(A1 - A2) p_low`) and
 //! the other solving `J^T PL = G(q0) - T`, i.e. `PL_i = (G_i - T_i) / J_i`.
 
+use nalgebra::SVector;
+
 use super::{Plant, PlantState};
-use crate::JointVector;
 use crate::arm::gravity_torque;
 use crate::error::{ModelError, check_range};
 use crate::hydraulics::moment_arms;
+use crate::sizes::{Joints, StateSize};
 
-impl Plant {
+impl<const N: usize, const S: usize> Plant<N, S>
+where
+    Joints<N>: StateSize<S>,
+{
     /// The equilibrium state at joint angles `q0` (rad) under disturbance torque `disturbance`
     /// (N m), with the lower chamber of each cylinder at `low_pressure` (Pa, typically 1 MPa).
     ///
@@ -17,10 +22,10 @@ impl Plant {
     /// `[return pressure, supply pressure]`.
     pub fn equilibrium_state(
         &self,
-        q0: &JointVector,
-        disturbance: &JointVector,
+        q0: &SVector<f64, N>,
+        disturbance: &SVector<f64, N>,
         low_pressure: f64,
-    ) -> Result<PlantState, ModelError> {
+    ) -> Result<PlantState<f64, N>, ModelError> {
         let h = &self.hydraulics;
         check_range(
             "initial.low_pressure",
@@ -38,9 +43,9 @@ impl Plant {
         }
         let g = gravity_torque(&self.arm, q0, self.payload_mass);
         let j = moment_arms(&h.geometry(), q0);
-        let mut p_cap = JointVector::zeros();
-        let mut p_rod = JointVector::zeros();
-        for i in 0..3 {
+        let mut p_cap = SVector::<f64, N>::zeros();
+        let mut p_rod = SVector::<f64, N>::zeros();
+        for i in 0..N {
             let c = &h.cylinders[i];
             let force = (g[i] - disturbance[i]) / j[i];
             // With both chambers at p_low the force is (A1 - A2) p_low; above it the cap side is the
@@ -74,10 +79,10 @@ impl Plant {
         }
         Ok(PlantState {
             q: *q0,
-            q_dot: JointVector::zeros(),
+            q_dot: SVector::zeros(),
             p_cap,
             p_rod,
-            spool: JointVector::zeros(),
+            spool: SVector::zeros(),
         })
     }
 }

@@ -1,33 +1,37 @@
-//! The plant Jacobian `A = df/dx` (15 x 15, units of `x'` over `x`, e.g. Pa/s per rad) at a
+//! The plant Jacobian `A = df/dx` (`S x S`, `S = 5 N`; 15 x 15 for the paper's arm; units of `x'` over `x`, e.g. Pa/s per rad) at a
 //! state, valve command and disturbance held, exact by forward-mode dual numbers: the generic
 //! [`Plant::derivative`] is evaluated once per state component with that component seeded.
 //! Its eigenvalues (1/s) are the plant's local modes, which bound a stable explicit step.
 
-use nalgebra::SMatrix;
+use nalgebra::{SMatrix, SVector};
 use num_dual::Dual64;
 
-use super::{PLANT_STATE_DIM, Plant, PlantVector};
-use crate::JointVector;
+use super::{PLANT_STATE_DIM, Plant};
+use crate::sizes::{Joints, StateSize};
 
-/// The square Jacobian of the plant derivative with respect to the state.
+/// The square Jacobian of the 3-joint plant's derivative with respect to the state
+/// (`SMatrix<f64, S, S>` for `N` joints).
 pub type PlantJacobian = SMatrix<f64, PLANT_STATE_DIM, PLANT_STATE_DIM>;
 
-impl Plant {
+impl<const N: usize, const S: usize> Plant<N, S>
+where
+    Joints<N>: StateSize<S>,
+{
     /// `df/dx` at state `x` with valve command `u` (V) and disturbance torque (N m) held
     /// constant: column `j` is the dual part of `f(x + eps e_j)`. Exact to rounding (no step
     /// size), one dual evaluation of the derivative per column.
     pub fn jacobian(
         &self,
-        x: &PlantVector,
-        command: &JointVector,
-        disturbance: &JointVector,
-    ) -> PlantJacobian {
-        let mut a = PlantJacobian::zeros();
-        for j in 0..PLANT_STATE_DIM {
+        x: &SVector<f64, S>,
+        command: &SVector<f64, N>,
+        disturbance: &SVector<f64, N>,
+    ) -> SMatrix<f64, S, S> {
+        let mut a = SMatrix::<f64, S, S>::zeros();
+        for j in 0..S {
             let mut xd = x.map(Dual64::from_re);
             xd[j].eps = 1.0;
             let f = self.derivative(0.0, &xd, command, disturbance);
-            for i in 0..PLANT_STATE_DIM {
+            for i in 0..S {
                 a[(i, j)] = f[i].eps;
             }
         }
@@ -38,8 +42,9 @@ impl Plant {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::JointVector;
     use crate::hydraulics::PlantOptions;
-    use crate::plant::PlantState;
+    use crate::plant::{PlantState, PlantVector};
 
     /// A state with motion, open valves and every optional effect on, so each term of the
     /// derivative contributes to the Jacobian.

@@ -3,6 +3,7 @@
 //! frequencies).
 
 use super::*;
+use crate::JointVector;
 use crate::arm::mass_matrix;
 use crate::hydraulics::{chamber_volumes, moment_arms};
 
