@@ -1,15 +1,14 @@
 //! The synchronous MCAP writer of a run: what the log's writer thread runs. Messages are JSON,
-//! serialised into one reused buffer; chunks are zstd-compressed (level 1).
+//! written into one reused buffer; chunks are zstd-compressed (level 1).
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::BufWriter;
+use std::io::{self, BufWriter};
 use std::path::{Path, PathBuf};
 
 use diarc_core::arm::{ArmModel, DEFAULT_ARM_URDF, FrameTree};
 use mcap::records::{MessageHeader, Metadata};
 use mcap::{Attachment, WriteOptions, Writer};
-use serde::Serialize;
 
 use super::messages::{DataMessage, Time, nanos};
 use super::schemas;
@@ -90,11 +89,9 @@ impl LogFile {
             Sizes::for_joints(arm.joint_names().len()),
             view_every,
         )?;
-        sink.write(
-            ROBOT_DESCRIPTION_CHANNEL,
-            0,
-            &RobotDescription { data: &urdf },
-        )?;
+        sink.write(ROBOT_DESCRIPTION_CHANNEL, 0, |out| {
+            serde_json::to_writer(out, &RobotDescription { data: &urdf }).map_err(io::Error::from)
+        })?;
         sink.since_flush = 0;
         let writer = sink.writer.as_mut().expect("just created");
         write_run_metadata(writer, scenario).map_err(|e| io_error(path, e))?;
@@ -135,7 +132,7 @@ impl LogFile {
                 sample: s,
                 timestamp: ts,
             };
-            sink.write(channel.index(), ns, &message)?;
+            sink.write(channel.index(), ns, |out| message.write_json(out))?;
         }
         let last = s.t >= self.final_time - 1e-9;
         if (self.logged.is_multiple_of(self.view_every) || last) && has_finite_joints(s) {
@@ -145,13 +142,13 @@ impl LogFile {
                 sample: s,
                 names: &names,
             };
-            sink.write(FIRST_VIEW_CHANNEL, ns, &joints)?;
+            sink.write(FIRST_VIEW_CHANNEL, ns, |out| joints.write_json(out))?;
             let transforms = FrameTransforms {
                 tree: &self.tree,
                 q: s.q,
                 timestamp: ts,
             };
-            sink.write(FIRST_VIEW_CHANNEL + 1, ns, &transforms)?;
+            sink.write(FIRST_VIEW_CHANNEL + 1, ns, |out| transforms.write_json(out))?;
         }
         self.logged += 1;
         if sink.since_flush >= FLUSH_EVERY_MESSAGES
@@ -285,16 +282,16 @@ impl Sink {
         Ok(())
     }
 
-    /// Serialise `msg` into the reused buffer and write it to `channel` at `log_time` (ns), with
-    /// the channel's next sequence number.
-    fn write<T: Serialize>(
+    /// Write a message (`fill` appends its JSON to the emptied reused buffer) to `channel` at
+    /// `log_time` (ns), with the channel's next sequence number.
+    fn write(
         &mut self,
         channel: usize,
         log_time: u64,
-        msg: &T,
+        fill: impl FnOnce(&mut Vec<u8>) -> io::Result<()>,
     ) -> Result<(), SimError> {
         self.buffer.clear();
-        serde_json::to_writer(&mut self.buffer, msg).map_err(|e| io_error(&self.path, e))?;
+        fill(&mut self.buffer).map_err(|e| io_error(&self.path, e))?;
         let header = MessageHeader {
             channel_id: self.channels[channel],
             sequence: self.sequences[channel],

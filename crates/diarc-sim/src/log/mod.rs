@@ -23,6 +23,7 @@
 //! so is a logger dropped without [`McapLogger::close`] (the drop waits for the writer).
 
 mod file_sink;
+mod json_out;
 mod logger;
 mod messages;
 mod non_finite;

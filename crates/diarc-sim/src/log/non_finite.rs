@@ -35,11 +35,6 @@ impl<'a> NonFinite<'a> {
             })
             .filter(|f| !f.values.iter().all(|x| x.is_finite()))
     }
-
-    /// Whether every value is finite (the field is then left out of the message).
-    pub fn is_empty(&self) -> bool {
-        self.fields().next().is_none()
-    }
 }
 
 impl Serialize for NonFinite<'_> {
@@ -101,8 +96,6 @@ mod tests {
         s.q_dot[2] = f64::NEG_INFINITY;
         s.q_dot[0] = 0.5;
         s.t = f64::INFINITY;
-        let n = NonFinite::new(DataChannel::ArmState, &s);
-        assert!(!n.is_empty());
         assert_eq!(
             json(DataChannel::ArmState, &s),
             serde_json::json!([
@@ -111,8 +104,14 @@ mod tests {
             ])
         );
         // Flags and counts have no values; other channels' fields are not listed.
-        assert!(NonFinite::new(DataChannel::ControllerInternals, &s).is_empty());
-        assert!(NonFinite::new(DataChannel::Estimator, &Sample::default()).is_empty());
+        assert_eq!(
+            json(DataChannel::ControllerInternals, &s),
+            serde_json::json!([])
+        );
+        assert_eq!(
+            json(DataChannel::Estimator, &Sample::default()),
+            serde_json::json!([])
+        );
     }
 
     proptest! {

@@ -1,27 +1,18 @@
 //! The log's messages for Foxglove's 3D panel: `foxglove.JointStates` (`/joint_states`),
 //! `foxglove.FrameTransforms` (`/tf`: one transform per URDF joint, parent link -> child link,
 //! fixed joints included, as ROS's `robot_state_publisher` publishes them and Foxglove's URDF
-//! layer expects them) and the URDF text (`/robot_description`). Serialised without allocation
-//! into the log's reused buffer.
+//! layer expects them) and the URDF text (`/robot_description`). Written without allocation
+//! straight into the log's reused buffer ([`json_out`]).
+
+use std::io;
 
 use diarc_core::arm::{FrameTree, TreeJoint};
 use nalgebra::Vector3;
-use serde::ser::SerializeStruct;
-use serde::{Serialize, Serializer};
+use serde::Serialize;
 
+use super::json_out;
 use super::messages::Time;
 use crate::record::Sample;
-
-/// One joint of `foxglove.JointStates`.
-#[derive(Serialize)]
-pub struct JointState<'a> {
-    /// URDF joint name.
-    pub name: &'a str,
-    /// Angle (rad).
-    pub position: f64,
-    /// Rate (rad/s).
-    pub velocity: f64,
-}
 
 /// `foxglove.JointStates`: the joints of a sample, base outwards.
 pub struct JointStates<'a> {
@@ -33,26 +24,30 @@ pub struct JointStates<'a> {
     pub names: &'a [&'a str],
 }
 
-/// The `joints` array of [`JointStates`].
-struct JointList<'a>(&'a JointStates<'a>);
-
-impl Serialize for JointList<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let m = self.0;
-        serializer.collect_seq(m.names.iter().enumerate().map(|(i, &name)| JointState {
-            name,
-            position: m.sample.q[i],
-            velocity: m.sample.q_dot[i],
-        }))
-    }
-}
-
-impl Serialize for JointStates<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut s = serializer.serialize_struct("JointStates", 2)?;
-        s.serialize_field("timestamp", &self.timestamp)?;
-        s.serialize_field("joints", &JointList(self))?;
-        s.end()
+impl JointStates<'_> {
+    /// Append the message's JSON to `out`: `{"timestamp":...,"joints":[{"name":...,
+    /// "position":...,"velocity":...},...]}` (angles in rad, rates in rad/s).
+    pub fn write_json(&self, out: &mut Vec<u8>) -> io::Result<()> {
+        out.push(b'{');
+        json_out::key(out, "timestamp");
+        json_out::time(out, self.timestamp)?;
+        json_out::next_key(out, "joints");
+        out.push(b'[');
+        for (i, &name) in self.names.iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            out.push(b'{');
+            json_out::key(out, "name");
+            json_out::string(out, name)?;
+            json_out::next_key(out, "position");
+            json_out::number(out, self.sample.q[i])?;
+            json_out::next_key(out, "velocity");
+            json_out::number(out, self.sample.q_dot[i])?;
+            out.push(b'}');
+        }
+        out.extend_from_slice(b"]}");
+        Ok(())
     }
 }
 
@@ -60,56 +55,6 @@ impl Serialize for JointStates<'_> {
 /// (the view channels have no `non_finite` field; a sample that fails this is left out of them).
 pub fn has_finite_joints(s: &Sample) -> bool {
     s.q.iter().chain(s.q_dot.iter()).all(|x| x.is_finite())
-}
-
-/// A translation (m) or the vector part of a quaternion.
-#[derive(Serialize, Clone, Copy)]
-struct Xyz {
-    x: f64,
-    y: f64,
-    z: f64,
-}
-
-/// A unit quaternion `(x, y, z, w)`.
-#[derive(Serialize, Clone, Copy)]
-struct Quat {
-    x: f64,
-    y: f64,
-    z: f64,
-    w: f64,
-}
-
-/// One `foxglove.FrameTransform`: the child link's frame in the parent link's frame.
-#[derive(Serialize)]
-struct FrameTransform<'a> {
-    timestamp: Time,
-    parent_frame_id: &'a str,
-    child_frame_id: &'a str,
-    translation: Xyz,
-    rotation: Quat,
-}
-
-impl<'a> FrameTransform<'a> {
-    fn new(joint: &'a TreeJoint, q: &Vector3<f64>, timestamp: Time) -> Self {
-        let pose = joint.transform(q);
-        let (t, r) = (pose.translation.vector, pose.rotation);
-        Self {
-            timestamp,
-            parent_frame_id: &joint.parent,
-            child_frame_id: &joint.child,
-            translation: Xyz {
-                x: t[0],
-                y: t[1],
-                z: t[2],
-            },
-            rotation: Quat {
-                x: r.i,
-                y: r.j,
-                z: r.k,
-                w: r.w,
-            },
-        }
-    }
 }
 
 /// `foxglove.FrameTransforms`: one transform per joint of `tree` at the joint angles `q` (rad).
@@ -122,27 +67,62 @@ pub struct FrameTransforms<'a> {
     pub timestamp: Time,
 }
 
-/// The `transforms` array of [`FrameTransforms`].
-struct TransformList<'a>(&'a FrameTransforms<'a>);
-
-impl Serialize for TransformList<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let m = self.0;
-        serializer.collect_seq(
-            m.tree
-                .joints
-                .iter()
-                .map(|j| FrameTransform::new(j, &m.q, m.timestamp)),
-        )
+impl FrameTransforms<'_> {
+    /// Append the message's JSON to `out`: `{"transforms":[...]}`, one transform per joint
+    /// ([`write_transform`]).
+    pub fn write_json(&self, out: &mut Vec<u8>) -> io::Result<()> {
+        out.push(b'{');
+        json_out::key(out, "transforms");
+        out.push(b'[');
+        for (i, joint) in self.tree.joints.iter().enumerate() {
+            if i > 0 {
+                out.push(b',');
+            }
+            write_transform(out, joint, &self.q, self.timestamp)?;
+        }
+        out.extend_from_slice(b"]}");
+        Ok(())
     }
 }
 
-impl Serialize for FrameTransforms<'_> {
-    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut s = serializer.serialize_struct("FrameTransforms", 1)?;
-        s.serialize_field("transforms", &TransformList(self))?;
-        s.end()
+/// One `foxglove.FrameTransform`, the child link's frame in the parent link's frame at the
+/// joint angles `q` (rad): `{"timestamp":...,"parent_frame_id":...,"child_frame_id":...,
+/// "translation":{"x","y","z"} (m),"rotation":{"x","y","z","w"} (unit quaternion)}`.
+fn write_transform(
+    out: &mut Vec<u8>,
+    joint: &TreeJoint,
+    q: &Vector3<f64>,
+    timestamp: Time,
+) -> io::Result<()> {
+    let pose = joint.transform(q);
+    let (t, r) = (pose.translation.vector, pose.rotation);
+    out.push(b'{');
+    json_out::key(out, "timestamp");
+    json_out::time(out, timestamp)?;
+    json_out::next_key(out, "parent_frame_id");
+    json_out::string(out, &joint.parent)?;
+    json_out::next_key(out, "child_frame_id");
+    json_out::string(out, &joint.child)?;
+    json_out::next_key(out, "translation");
+    write_object(out, &[("x", t[0]), ("y", t[1]), ("z", t[2])])?;
+    json_out::next_key(out, "rotation");
+    write_object(out, &[("x", r.i), ("y", r.j), ("z", r.k), ("w", r.w)])?;
+    out.push(b'}');
+    Ok(())
+}
+
+/// An object of number fields, in the order given.
+fn write_object(out: &mut Vec<u8>, fields: &[(&str, f64)]) -> io::Result<()> {
+    out.push(b'{');
+    for (i, &(name, x)) in fields.iter().enumerate() {
+        if i > 0 {
+            out.push(b',');
+        }
+        json_out::key(out, name);
+        json_out::number(out, x)?;
     }
+    out.push(b'}');
+    Ok(())
 }
 
 /// `std_msgs/msg/String` on `/robot_description`: the URDF text.
