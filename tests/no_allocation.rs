@@ -78,10 +78,16 @@ where
 fn plant_derivative_does_not_allocate_for_two_three_and_four_joints() {
     let two = random_plant::<2, _>(20261217);
     let n = derivative_allocations(&two.plant, &two.posture, 10_000);
-    assert_eq!(n, 0, "N = 2 (random chain): {n} allocations over 10,000 calls");
+    assert_eq!(
+        n, 0,
+        "N = 2 (random chain): {n} allocations over 10,000 calls"
+    );
     let paper = SVector::from([0.0, 0.35, -1.4]);
     let n = derivative_allocations(&Plant::default_arm(), &paper, 10_000);
-    assert_eq!(n, 0, "N = 3 (default arm): {n} allocations over 10,000 calls");
+    assert_eq!(
+        n, 0,
+        "N = 3 (default arm): {n} allocations over 10,000 calls"
+    );
     let dig = SVector::from([0.0, 0.3, -1.6, -0.8]);
     let n = derivative_allocations(&Plant::excavator(), &dig, 10_000);
     assert_eq!(n, 0, "N = 4 (excavator): {n} allocations over 10,000 calls");
