@@ -7,10 +7,10 @@
 //! `rho1`, `rhoM` and `thetaM` mean the same for the mass and the torques.
 //!
 //! # Discretisation (one update per controller sample `dt`, `y` and `Psi` held over the sample)
-//! * **Covariance, information form.** With `P = Gamma^-1` the covariance law is linear,
-//!   `P' = -alpha P + Psi Psi^T / den`, and is integrated exactly over the sample:
-//!   `P+ = e^{-alpha dt} P + c Psi Psi^T / den`, `c = (1 - e^{-alpha dt})/alpha` (`dt` if alpha = 0),
-//!   `Gamma+ = (P+)^-1` by a stack Cholesky factorisation, symmetrised. A sum of an SPD and a
+//! * **Covariance, information form.** With `Pi = Gamma^-1` the covariance law is linear,
+//!   `Pi' = -alpha Pi + Psi Psi^T / den`, and is integrated exactly over the sample:
+//!   `Pi+ = e^{-alpha dt} Pi + c Psi Psi^T / den`, `c = (1 - e^{-alpha dt})/alpha` (`dt` if alpha = 0),
+//!   `Gamma+ = (Pi+)^-1` by a stack Cholesky factorisation, symmetrised. A sum of an SPD and a
 //!   PSD matrix, so `Gamma` stays symmetric positive definite whatever the step. (Explicit Euler
 //!   on `Gamma` does not: it needs `dt lambda_max(Psi^T Gamma Psi) < 1`, and at the defaults
 //!   `lambda(Psi_n^T Psi_n)` reaches 1e5, i.e. 100 at 1 ms.)
@@ -74,14 +74,15 @@ pub struct LeastSquares<const N: usize = 3, const P: usize = 4> {
     bounds_n: ParamBox<P>,
     theta_n: SVector<f64, P>,
     rate_n: SVector<f64, P>,
-    /// `P = Gamma^-1` (normalised).
+    /// The information matrix `Pi = Gamma^-1` (normalised).
     information: SMatrix<f64, P, P>,
     gamma: SMatrix<f64, P, P>,
     eig_range: (f64, f64),
     resets: u64,
 }
 
-/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` in `1..=7`.
+/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` in `1..=7` (the parameter
+/// counts `Joints<N>: ParamSize<P>` allows are `2..=7`).
 ///
 /// nalgebra's symmetric eigenvalues need `Const<P>: DimSub<U1>`, which holds for every literal
 /// size but not for a generic `P`; the matrix is therefore handed to the solver at its literal
@@ -94,7 +95,7 @@ fn eigen_range<const P: usize>(m: &SMatrix<f64, P, P>) -> (f64, f64) {
                     let ev = SMatrix::<f64, $p, $p>::from_fn(|i, j| m[(i, j)]).symmetric_eigenvalues();
                     (ev.min(), ev.max())
                 })*
-                _ => unreachable!("Joints<N>: ParamSize<P> bounds P to 2..=7"),
+                _ => unreachable!("P = {P}: Joints<N>: ParamSize<P> bounds P to 2..=7"),
             }
         };
     }
