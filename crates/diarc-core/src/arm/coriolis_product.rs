@@ -1,20 +1,27 @@
 //! The Coriolis torque `C(q, a) b` (N m) as a vector, O(n), without forming `C`: what step 1 of
-//! the controller needs (`C(q, q') qr'`), and, over dual kinematics ([`kinematics_with_rates`]),
+//! the controller needs (`C(q, q') qr'`), and, over dual kinematics ([`kinematics_with_rates_from`]),
 //! its exact time derivative for a fraction of a dual-number matrix.
 //!
 //! With the Christoffel-consistent `C` of [`super::dynamics`],
 //! `C(a) b = sum_i m_i Jv_i^T (Jv_i'(a) b) + Jw_i^T (Iw_i Jw_i'(a) b + B_i(a) Jw_i b)`, where
-//! `Jw_i b = W_i = sum_{k <= i} z_k b_k` (rad/s), `Jw_i'(a) b = sum_{k <= i} (w_k x z_k) b_k`
+//! `Jw_i b = W_i = sum_{k <= i} z_k b_k` (rad/s), `Jw_i'(a) b = A_i = sum_{k <= i} (w_k x z_k) b_k`
 //! (rad/s^2), `Jv_i'(a) b = sum_{k <= i} ((w_k x z_k) x (c_i - o_k) + z_k x (c_i' - o_k')) b_k`
 //! (m/s^2) with the rates `w`, `o'`, `c'` along `a`, and
-//! `B_i(a) W = 1/2 (w_i x Iw_i W - Iw_i (w_i x W) - (Iw_i w_i) x W)`. The projections are
-//! `Jv_i^T f = [z_j . ((c_i - o_j) x f)]_j` and `Jw_i^T n = [z_j . n]_j` for `j <= i`.
+//! `B_i(a) W = 1/2 (w_i x Iw_i W - Iw_i (w_i x W) - (Iw_i w_i) x W)`.
 //!
-//! [`kinematics_with_rates`]: super::kinematics_rate::kinematics_with_rates
+//! Both sums are prefix sums, so one forward pass carries them (the Newton-Euler pattern): for a
+//! point `p` of body `i`, with `r = p - o_i`, `Jv'(a) b = Q_i + A_i x r + W_i x (w_i x r)`, where
+//! `Q_i` (m/s^2, the same sum for the origin `o_i`) obeys `Q_0 = 0`,
+//! `Q_i = Q_(i-1) + A_(i-1) x d_i + W_(i-1) x (w_(i-1) x d_i)`, `d_i = o_i - o_(i-1)`. The
+//! projections `Jv_i^T f = [z_j . ((c_i - o_j) x f)]_j`, `Jw_i^T n = [z_j . n]_j` (`j <= i`)
+//! summed over the links are one backward pass over the subtree force `F_j` and moment `n_j`
+//! about `o_j`: `n_j = n_(j+1) + d_(j+1) x F_(j+1) + (c_j - o_j) x f_j + n'_j`.
+//!
+//! [`kinematics_with_rates_from`]: super::kinematics_rate::kinematics_with_rates_from
 
 use nalgebra::{SVector, Vector3};
 
-use super::kinematics::{ArmKinematics, angular_velocities, origin_rates};
+use super::kinematics::ArmKinematics;
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
@@ -26,41 +33,65 @@ pub(crate) fn coriolis_product<T: Scalar, const N: usize>(
     a: &SVector<T, N>,
     b: &SVector<T, N>,
 ) -> (SVector<T, N>, SVector<T, N>) {
-    let omega = angular_velocities(kin, a);
-    let origin_rate = origin_rates(kin, &omega);
-    let axis_rate: [Vector3<T>; N] = std::array::from_fn(|k| omega[k].cross(&kin.axis[k]));
-    // `Jv'(a) b` of a point `p` carried by body `carrier` (m/s^2).
-    let point_term = |p: &Vector3<T>, carrier: usize| {
-        let p_dot = origin_rate[carrier] + omega[carrier].cross(&(p - kin.origin[carrier]));
-        let mut v = Vector3::zeros();
-        for k in 0..=carrier {
-            let col = axis_rate[k].cross(&(p - kin.origin[k]))
-                + kin.axis[k].cross(&(p_dot - origin_rate[k]));
-            v += col * b[k];
-        }
-        v
-    };
-    let (mut link, mut payload) = (SVector::zeros(), SVector::zeros());
-    let (mut w_b, mut alpha) = (Vector3::<T>::zeros(), Vector3::<T>::zeros());
-    for i in 0..N {
-        w_b += kin.axis[i] * b[i];
-        alpha += axis_rate[i] * b[i];
-        let iw = &kin.inertia_world[i];
-        let w = &omega[i];
-        let b_w = (w.cross(&(iw * w_b)) - iw * w.cross(&w_b) - (iw * w).cross(&w_b)) * T::c(0.5);
-        let moment = iw * alpha + b_w;
-        let force = point_term(&kin.com[i], i) * T::c(model.joints[i].link.mass);
-        for j in 0..=i {
-            let arm = kin.com[i] - kin.origin[j];
-            link[j] += kin.axis[j].dot(&(arm.cross(&force) + moment));
-        }
-    }
     let carrier = model.payload.joint;
-    let acc = point_term(&kin.payload, carrier);
+    // Forward: each link's force `m_i Jv_i'(a) b` (N) and moment
+    // `Iw_i A_i + B_i W_i = Iw_i (A_i - 1/2 w_i x W_i) + 1/2 (w_i x Iw_i W_i - Iw_i w_i x W_i)`
+    // (N m), and the payload point's `Jp'(a) b` (m/s^2).
+    let mut force = [Vector3::<T>::zeros(); N];
+    let mut moment = [Vector3::<T>::zeros(); N];
+    let mut acc_payload = Vector3::<T>::zeros();
+    let (mut w, mut w_b) = (Vector3::<T>::zeros(), Vector3::<T>::zeros());
+    let (mut alpha, mut q_acc) = (Vector3::<T>::zeros(), Vector3::<T>::zeros());
+    for i in 0..N {
+        if i > 0 {
+            let d = kin.origin[i] - kin.origin[i - 1];
+            q_acc += alpha.cross(&d) + w_b.cross(&w.cross(&d));
+        }
+        let z = &kin.axis[i];
+        w += z * a[i];
+        w_b += z * b[i];
+        alpha += w.cross(z) * b[i];
+        let sums = (&q_acc, &alpha, &w_b, &w);
+        let com_acc = point_term(sums, &(kin.com[i] - kin.origin[i]));
+        force[i] = com_acc.map(|v| v.times(model.joints[i].link.mass));
+        if i == carrier {
+            acc_payload = point_term(sums, &(kin.payload - kin.origin[i]));
+        }
+        let iw = &kin.inertia_world[i];
+        let half = T::c(0.5);
+        moment[i] = iw * (alpha - w.cross(&w_b) * half)
+            + (w.cross(&(iw * w_b)) - (iw * w).cross(&w_b)) * half;
+    }
+    // Backward: the subtree's force and moment about each joint origin, projected on its axis.
+    let (mut link, mut payload) = (SVector::zeros(), SVector::zeros());
+    let (mut f, mut n) = (Vector3::<T>::zeros(), Vector3::<T>::zeros());
+    for i in (0..N).rev() {
+        if i + 1 < N {
+            n += (kin.origin[i + 1] - kin.origin[i]).cross(&f);
+        }
+        n += (kin.com[i] - kin.origin[i]).cross(&force[i]) + moment[i];
+        f += force[i];
+        link[i] = kin.axis[i].dot(&n);
+    }
     for j in 0..=carrier {
-        payload[j] = kin.axis[j].dot(&(kin.payload - kin.origin[j]).cross(&acc));
+        payload[j] = kin.axis[j].dot(&(kin.payload - kin.origin[j]).cross(&acc_payload));
     }
     (link, payload)
+}
+
+/// `Q_i`, `A_i`, `W_i` (m/s^2, rad/s^2, rad/s) and `w_i` (rad/s) of the forward pass.
+type PrefixSums<'a, T> = (
+    &'a Vector3<T>,
+    &'a Vector3<T>,
+    &'a Vector3<T>,
+    &'a Vector3<T>,
+);
+
+/// `Jv'(a) b = Q_i + A_i x r + W_i x (w_i x r)` (m/s^2) of a point at `r = p - o_i` (m) on
+/// body `i`.
+#[inline(always)]
+fn point_term<T: Scalar>((q_acc, alpha, w_b, w): PrefixSums<'_, T>, r: &Vector3<T>) -> Vector3<T> {
+    q_acc + alpha.cross(r) + w_b.cross(&w.cross(r))
 }
 
 #[cfg(test)]

@@ -107,7 +107,7 @@ pub(crate) fn link_coriolis<T: Scalar, const N: usize>(
     for i in 0..N {
         let iw = kin.inertia_world[i];
         // `Iw` is symmetric and `[w]x` skew, so `[w]x Iw - Iw [w]x = P + P^T` with `P = [w]x Iw`.
-        let p = vk.omega[i].cross_matrix() * iw;
+        let p = cross_times(&vk.omega[i], &iw);
         let b = (p + p.transpose() - (iw * vk.omega[i]).cross_matrix()).map(|v| v.times(0.5));
         let mass = model.joints[i].link.mass;
         // Only columns `j, k <= i` of `Jv_i`, `Jw_i` and their rates are nonzero.
@@ -120,6 +120,17 @@ pub(crate) fn link_coriolis<T: Scalar, const N: usize>(
         }
     }
     c
+}
+
+/// `[w]x m` for a vector `w` and a matrix `m`: each column of `m` crossed by `w`, the product
+/// with `w.cross_matrix()` without the multiplications by its zero entries.
+#[inline(always)]
+pub(crate) fn cross_times<T: Scalar>(w: &Vector3<T>, m: &Matrix3<T>) -> Matrix3<T> {
+    Matrix3::from_columns(&[
+        w.cross(&m.column(0)),
+        w.cross(&m.column(1)),
+        w.cross(&m.column(2)),
+    ])
 }
 
 /// `CL = Jp^T Jp'`: the Coriolis matrix per kilogram of payload (m^2/s).

@@ -130,6 +130,8 @@ fn chain_walk<T: Scalar, const N: usize, const INERTIA: bool>(
         inertia_world: [Matrix3::zeros(); N],
         payload: Vector3::zeros(),
     };
+    let (mut parent_rotation, mut parent_origin) =
+        (Matrix3::<T>::identity(), Vector3::<T>::zeros());
     for i in 0..N {
         let (joint, frame) = (&model.joints[i], &frames[i]);
         let (s, c) = (trig.sin[i], trig.cos[i]);
@@ -140,20 +142,25 @@ fn chain_walk<T: Scalar, const N: usize, const INERTIA: bool>(
                 + v.times(frame.versine_part[(r, k)])
         });
         let (t, a) = (&joint.origin_translation, &frame.parent_axis);
-        if i == 0 {
-            kin.origin[0] = t.map(T::c);
-            kin.axis[0] = a.map(T::c);
-            kin.rotation[0] = local;
+        // The parent's rotation and origin come from locals, not from `kin` (reading back what
+        // was just stored).
+        let (rotation, origin, axis) = if i == 0 {
+            (local, t.map(T::c), a.map(T::c))
         } else {
-            let rp = kin.rotation[i - 1];
-            kin.origin[i] = kin.origin[i - 1] + mat_const_vec(&rp, t);
-            kin.axis[i] = mat_const_vec(&rp, a);
-            kin.rotation[i] = rp * local;
-        }
-        kin.com[i] = kin.origin[i] + mat_const_vec(&kin.rotation[i], &joint.link.com);
+            (
+                parent_rotation * local,
+                parent_origin + mat_const_vec(&parent_rotation, t),
+                mat_const_vec(&parent_rotation, a),
+            )
+        };
+        kin.rotation[i] = rotation;
+        kin.origin[i] = origin;
+        kin.axis[i] = axis;
+        kin.com[i] = origin + mat_const_vec(&rotation, &joint.link.com);
         if INERTIA {
-            kin.inertia_world[i] = rotate_inertia(&kin.rotation[i], &joint.link.inertia);
+            kin.inertia_world[i] = rotate_inertia(&rotation, &joint.link.inertia);
         }
+        (parent_rotation, parent_origin) = (rotation, origin);
     }
     let carrier = model.payload.joint;
     kin.payload =
@@ -272,25 +279,24 @@ pub(crate) fn velocity_kinematics<T: Scalar, const N: usize>(
     qd: &SVector<T, N>,
 ) -> VelocityKinematics<T, N> {
     let omega = angular_velocities(kin, qd);
+    let origin_rate = origin_rates(kin, &omega);
+    velocity_kinematics_from_rates(model, kin, &omega, &origin_rate)
+}
+
+/// [`velocity_kinematics`] from the body angular velocities `omega` (rad/s) and the joint
+/// origins' velocities `origin_rate` (m/s) along the same joint rates, when the caller has
+/// them already.
+pub(crate) fn velocity_kinematics_from_rates<T: Scalar, const N: usize>(
+    model: &ArmModel<N>,
+    kin: &ArmKinematics<T, N>,
+    omega: &[Vector3<T>; N],
+    origin_rate: &[Vector3<T>; N],
+) -> VelocityKinematics<T, N> {
+    let omega = *omega;
     let mut axis_rate = [Vector3::zeros(); N];
     for j in 0..N {
         axis_rate[j] = omega[j].cross(&kin.axis[j]);
     }
-    let origin_rate = origin_rates(kin, &omega);
-    // Each point's Jacobian and its rate are written in place (zero columns beyond `carrier`
-    // stay zero), not returned: for dual numbers a returned pair is a 288-byte copy.
-    let point = |p: &Vector3<T>,
-                 carrier: usize,
-                 jac: &mut SMatrix<T, 3, N>,
-                 jac_dot: &mut SMatrix<T, 3, N>| {
-        let p_dot = origin_rate[carrier] + omega[carrier].cross(&(p - kin.origin[carrier]));
-        for j in 0..=carrier {
-            let r = p - kin.origin[j];
-            jac.set_column(j, &kin.axis[j].cross(&r));
-            let col = axis_rate[j].cross(&r) + kin.axis[j].cross(&(p_dot - origin_rate[j]));
-            jac_dot.set_column(j, &col);
-        }
-    };
     let mut out = VelocityKinematics {
         omega,
         axis_rate,
@@ -299,14 +305,49 @@ pub(crate) fn velocity_kinematics<T: Scalar, const N: usize>(
         jp: SMatrix::zeros(),
         jp_dot: SMatrix::zeros(),
     };
+    // Each point's Jacobian and its rate are written in place (zero columns beyond `carrier`
+    // stay zero), not returned: for dual numbers a returned pair is a 288-byte copy.
+    let rates = (&omega, &axis_rate, origin_rate);
     for i in 0..N {
-        point(&kin.com[i], i, &mut out.jv[i], &mut out.jv_dot[i]);
+        point_jacobian_rate(
+            kin,
+            rates,
+            &kin.com[i],
+            i,
+            &mut out.jv[i],
+            &mut out.jv_dot[i],
+        );
     }
-    point(
-        &kin.payload,
-        model.payload.joint,
-        &mut out.jp,
-        &mut out.jp_dot,
-    );
+    let carrier = model.payload.joint;
+    let (jp, jp_dot) = (&mut out.jp, &mut out.jp_dot);
+    point_jacobian_rate(kin, rates, &kin.payload, carrier, jp, jp_dot);
     out
+}
+
+/// The angular velocities (rad/s), axis rates (1/s) and origin velocities (m/s) of a velocity
+/// pass.
+type BodyRates<'a, T, const N: usize> = (
+    &'a [Vector3<T>; N],
+    &'a [Vector3<T>; N],
+    &'a [Vector3<T>; N],
+);
+
+/// The Jacobian (m/rad) of a point `p` carried by joint `carrier` and its rate (m/(rad s)),
+/// written into `jac` and `jac_dot` (columns beyond `carrier` left as they are).
+#[inline(always)]
+fn point_jacobian_rate<T: Scalar, const N: usize>(
+    kin: &ArmKinematics<T, N>,
+    (omega, axis_rate, origin_rate): BodyRates<'_, T, N>,
+    p: &Vector3<T>,
+    carrier: usize,
+    jac: &mut SMatrix<T, 3, N>,
+    jac_dot: &mut SMatrix<T, 3, N>,
+) {
+    let p_dot = origin_rate[carrier] + omega[carrier].cross(&(p - kin.origin[carrier]));
+    for j in 0..=carrier {
+        let r = p - kin.origin[j];
+        jac.set_column(j, &kin.axis[j].cross(&r));
+        let col = axis_rate[j].cross(&r) + kin.axis[j].cross(&(p_dot - origin_rate[j]));
+        jac_dot.set_column(j, &col);
+    }
 }

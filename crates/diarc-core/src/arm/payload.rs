@@ -9,9 +9,10 @@ use super::dynamics::{
     payload_mass_matrix,
 };
 use super::kinematics::{
-    ArmKinematics, JointTrig, forward_kinematics, forward_kinematics_from_trig, velocity_kinematics,
+    ArmKinematics, JointTrig, angular_velocities, forward_kinematics, forward_kinematics_from_trig,
+    origin_rates, velocity_kinematics, velocity_kinematics_from_rates,
 };
-use super::kinematics_rate::kinematics_with_rates;
+use super::kinematics_rate::kinematics_with_rates_from;
 use super::model::ArmModel;
 use crate::scalar::Scalar;
 
@@ -90,7 +91,7 @@ pub(crate) fn payload_split_with_kinematics<T: Scalar, const N: usize>(
 /// [`payload_split_with_kinematics`] gives on the dual numbers `q + q' eps`, `q' + 0 eps`,
 /// from one real velocity pass. `M' = C + C^T` (the Christoffel-consistent `C`, so `M' - 2C`
 /// is skew), `GL' = -Jp'^T g` and `Gc'` over the closed-form kinematic rates
-/// ([`kinematics_with_rates`], returned with the real kinematics at `q`). `Cc` and `CL` carry
+/// ([`kinematics_with_rates_from`], returned with the real kinematics at `q`). `Cc` and `CL` carry
 /// zero derivative parts: step 1 needs only `C(q, q') qr'`, whose rate is one O(n) pass of
 /// [`super::coriolis_product`] over those kinematic rates, not a dual-number matrix. `trig`
 /// holds the sines and cosines of `q`, shared with the caller's cylinder kinematics.
@@ -104,8 +105,11 @@ pub(crate) fn payload_split_rate<const N: usize>(
     ArmKinematics<Dual64, N>,
 ) {
     let kin = forward_kinematics_from_trig(model, trig);
-    let kin_rate = kinematics_with_rates(model, &kin, q_dot);
-    let vk = velocity_kinematics(model, &kin, q_dot);
+    // One velocity pass for the real Jacobians and the kinematic rates alike.
+    let omega = angular_velocities(&kin, q_dot);
+    let origin_rate = origin_rates(&kin, &omega);
+    let vk = velocity_kinematics_from_rates(model, &kin, &omega, &origin_rate);
+    let kin_rate = kinematics_with_rates_from(model, &kin, &omega, &origin_rate, &vk.axis_rate);
     let cc = link_coriolis(model, &kin, &vk);
     let cl = payload_coriolis(&vk);
     // A mass matrix with its rate `C + C^T` as the derivative part.
