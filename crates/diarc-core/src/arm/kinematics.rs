@@ -130,6 +130,8 @@ fn chain_walk<T: Scalar, const N: usize, const INERTIA: bool>(
         inertia_world: [Matrix3::zeros(); N],
         payload: Vector3::zeros(),
     };
+    let (mut parent_rotation, mut parent_origin) =
+        (Matrix3::<T>::identity(), Vector3::<T>::zeros());
     for i in 0..N {
         let (joint, frame) = (&model.joints[i], &frames[i]);
         let (s, c) = (trig.sin[i], trig.cos[i]);
@@ -140,20 +142,25 @@ fn chain_walk<T: Scalar, const N: usize, const INERTIA: bool>(
                 + v.times(frame.versine_part[(r, k)])
         });
         let (t, a) = (&joint.origin_translation, &frame.parent_axis);
-        if i == 0 {
-            kin.origin[0] = t.map(T::c);
-            kin.axis[0] = a.map(T::c);
-            kin.rotation[0] = local;
+        // The parent's rotation and origin come from locals, not from `kin` (reading back what
+        // was just stored).
+        let (rotation, origin, axis) = if i == 0 {
+            (local, t.map(T::c), a.map(T::c))
         } else {
-            let rp = kin.rotation[i - 1];
-            kin.origin[i] = kin.origin[i - 1] + mat_const_vec(&rp, t);
-            kin.axis[i] = mat_const_vec(&rp, a);
-            kin.rotation[i] = rp * local;
-        }
-        kin.com[i] = kin.origin[i] + mat_const_vec(&kin.rotation[i], &joint.link.com);
+            (
+                parent_rotation * local,
+                parent_origin + mat_const_vec(&parent_rotation, t),
+                mat_const_vec(&parent_rotation, a),
+            )
+        };
+        kin.rotation[i] = rotation;
+        kin.origin[i] = origin;
+        kin.axis[i] = axis;
+        kin.com[i] = origin + mat_const_vec(&rotation, &joint.link.com);
         if INERTIA {
-            kin.inertia_world[i] = rotate_inertia(&kin.rotation[i], &joint.link.inertia);
+            kin.inertia_world[i] = rotate_inertia(&rotation, &joint.link.inertia);
         }
+        (parent_rotation, parent_origin) = (rotation, origin);
     }
     let carrier = model.payload.joint;
     kin.payload =
