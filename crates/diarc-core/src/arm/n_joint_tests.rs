@@ -1,6 +1,6 @@
 //! Property tests of the arm for N = 1, 2, 4, 5, 6 joints on random serial chains
 //! ([`super::random_chain`]), against independent oracles: dual-number derivatives of `M` for
-//! `M' = C + C^T`, the Newton-Euler pass inverted by the mass-matrix solve, and nalgebra's
+//! `M' = C + C^T` and the O(n) Coriolis product, the Newton-Euler pass inverted by the mass-matrix solve, and nalgebra's
 //! pivoted LU for the determinant and adjugate behind the payload polynomials (3)-(4).
 
 use nalgebra::{DMatrix, SMatrix, SVector};
@@ -73,7 +73,50 @@ fn check_chain<const N: usize>(seed: u64) -> Result<(), TestCaseError> {
     let e = gap(&back, &qdd);
     prop_assert!(e <= 1e-9, "N = {N}: forward(inverse(q'')) vs q'': {e:e}");
 
+    check_coriolis_product(&arm, &q, &qd, &qdd, ml, &mut rng)?;
     check_payload_polynomials(&payload_split(&arm, &q, &qd), &mut rng)
+}
+
+/// The O(n) Coriolis product `C(q, a) b` against the Coriolis matrices times `b`, and over the
+/// controller's kinematic rates ([`payload_split_rate`]) with `a = q' + q'' eps`,
+/// `b = v + v' eps` against the dual-number Coriolis matrix seeded `q + q' eps` times `b`
+/// (value and rate), to 1e-12; the split's `M'` against the dual-number mass matrix.
+fn check_coriolis_product<const N: usize>(
+    arm: &ArmModel<N>,
+    q: &SVector<f64, N>,
+    qd: &SVector<f64, N>,
+    qdd: &SVector<f64, N>,
+    ml: f64,
+    rng: &mut SplitMix,
+) -> Result<(), TestCaseError> {
+    let (v, v_dot) = (random_vector::<N>(rng, 2.0), random_vector::<N>(rng, 2.0));
+    let (link, payload) = coriolis_product(arm, &forward_kinematics(arm, q), qd, &v);
+    let e = gap(
+        &(link + payload * ml),
+        &(coriolis_matrix(arm, q, qd, ml) * v),
+    );
+    prop_assert!(e <= 1e-12, "N = {N}: C(q, a) b vs C b: {e:e}");
+
+    let dual = |x: &SVector<f64, N>, dx: &SVector<f64, N>| {
+        SVector::<Dual64, N>::from_fn(|i, _| Dual64::new(x[i], dx[i]))
+    };
+    let (split, _, kin_rate) = payload_split_rate(arm, &JointTrig::new(q), qd);
+    let (link, payload) = coriolis_product(arm, &kin_rate, &dual(qd, qdd), &dual(&v, &v_dot));
+    let ours = link + payload * Dual64::from(ml);
+    let c = coriolis_matrix(arm, &dual(q, qd), &dual(qd, qdd), Dual64::from(ml));
+    let oracle = c * dual(&v, &v_dot);
+    let e = gap(&ours.map(|d| d.re), &oracle.map(|d| d.re));
+    let f = gap(&ours.map(|d| d.eps), &oracle.map(|d| d.eps));
+    prop_assert!(
+        e <= 1e-12 && f <= 1e-12,
+        "N = {N}: C b over the rates: {e:e}, {f:e}"
+    );
+
+    let m_dot = mass_matrix(arm, &dual(q, qd), Dual64::from(ml)).map(|d| d.eps);
+    let ours = split.mass_matrix(Dual64::from(ml)).map(|d| d.eps);
+    let e = gap(&ours, &m_dot);
+    prop_assert!(e <= 1e-11, "N = {N}: the split's M' vs dual M: {e:e}");
+    Ok(())
 }
 
 /// The determinant and adjugate coefficients against the direct determinant and adjugate of
