@@ -28,7 +28,9 @@ from compare_pinocchio import PAYLOAD_MASS, with_point_payload  # noqa: E402
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 URDF = ROOT / "crates/diarc-core/data/default_arm.urdf"
-BENCH_DIR = pathlib.Path(os.environ.get("PINOCCHIO_BENCH_DIR", ROOT / "target/pinocchio_native"))
+# cargo's target directory: `CARGO_TARGET_DIR` when set (as cargo itself reads it), else target/.
+TARGET_DIR = pathlib.Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+BENCH_DIR = pathlib.Path(os.environ.get("PINOCCHIO_BENCH_DIR", TARGET_DIR / "pinocchio_native"))
 
 # (quantity, our criterion function id in group `dynamics`, Pinocchio's function)
 ROWS = [
@@ -58,7 +60,7 @@ def criterion_medians(measurement_time: float) -> dict[str, float]:
         cwd=ROOT, check=True, stdout=subprocess.DEVNULL,
     )
     medians = {}
-    for bench in (ROOT / "target/criterion/dynamics").glob("*/new/benchmark.json"):
+    for bench in (TARGET_DIR / "criterion/dynamics").glob("*/new/benchmark.json"):
         function_id = json.loads(bench.read_text())["function_id"]
         estimates = json.loads((bench.parent / "estimates.json").read_text())
         medians[function_id] = estimates["median"]["point_estimate"]
