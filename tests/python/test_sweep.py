@@ -119,7 +119,9 @@ def test_a_closed_client_is_cluster_error(cluster):
 def test_cli_csv_equals_the_local_pool(local, tmp_path):
     spec = tmp_path / "s.toml"
     spec.write_text(SPEC)
-    binary = os.environ.get("DIARC_BIN", str(ROOT / "target" / "debug" / "diarc"))
+    # The debug binary `cargo test` built, in cargo's target directory (CARGO_TARGET_DIR if set).
+    target = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
+    binary = os.environ.get("DIARC_BIN", str(target / "debug" / "diarc"))
     subprocess.run([binary, "sweep", str(spec), "--jobs", "2", "--out", str(tmp_path / "r.csv"), "-q"], check=True)
     # The CSV's text, parsed by Python's correctly rounded float(), whatever pandas' parser does.
     csv = pd.read_csv(tmp_path / "r.csv", dtype=str, keep_default_na=False)
