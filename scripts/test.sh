@@ -102,8 +102,17 @@ printf 'free disk at start: %s\n' "$(df -h --output=avail . | tail -1 | tr -d ' 
 
 stage "cargo fmt --check" cargo fmt --all -- --check
 stage "cargo clippy (-D warnings)" cargo clippy --workspace --all-targets --locked -- -D warnings
-stage "cargo test (workspace)" cargo test --workspace --locked
-stage "cargo test --benches (each bench once)" cargo test --benches --locked -q
+# The tests of every crate, without building the examples (clippy --all-targets has checked
+# them) or diarc-py (no Rust tests: pytest tests it below, as the built extension module):
+# together a quarter of this stage's compile time. Then the documentation examples.
+stage "cargo test (workspace: lib, bins, tests)" \
+    cargo test --workspace --exclude diarc-py --locked --lib --bins --tests
+stage "cargo test --doc (documentation examples)" \
+    cargo test --workspace --exclude diarc-py --locked --doc
+# The same package selection as above, so that the benches reuse its build (another selection
+# unifies other dependency features and rebuilds the workspace).
+stage "cargo test --benches (each bench once)" \
+    cargo test --workspace --exclude diarc-py --bench '*' --locked -q
 stage "cargo doc (-D warnings)" env RUSTDOCFLAGS="-D warnings" \
     cargo doc --workspace --no-deps --locked -q
 

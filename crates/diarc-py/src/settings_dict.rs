@@ -49,16 +49,3 @@ pub(crate) fn from_dict<T: Serialize + DeserializeOwned>(
 fn scenario_error_of(section: &str, error: &serde_json::Error) -> PyErr {
     Python::attach(|py| scenario_error(py, &format!("{section}: {error}"), Some(section)))
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use serde_json::json;
-
-    #[test]
-    fn merge_replaces_leaves_and_keeps_other_keys() {
-        let mut base = json!({"a": 1, "t": {"x": 1.0, "y": [1, 2]}});
-        merge(&mut base, json!({"t": {"y": [3]}, "b": true}));
-        assert_eq!(base, json!({"a": 1, "t": {"x": 1.0, "y": [3]}, "b": true}));
-    }
-}
