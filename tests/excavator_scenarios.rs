@@ -1,7 +1,8 @@
 //! The built-in excavator's scenarios through the N-generic simulator: DIARC meets the
 //! targets of the 4-DOF excavator (max |z1| at most 2 mrad per joint, at most 0.1 mrad over
 //! the last 2 s, no valve saturation after the first 10 ms, payload within 1 % and disturbance
-//! torques within 2 % at the end; 5 % / 10 % with the Gaussian disturbance).
+//! torques within 2 % at the end; 5 % / 10 % with the Gaussian disturbance), and Theorem 1A's
+//! closed-loop check holds ((18)(i) within eps2, V3 ending under the bound (40)).
 
 use diarc::sim::{Outcome, RunResult, Scenario, Simulation};
 
@@ -63,6 +64,40 @@ fn diarc_meets_the_excavator_targets_under_the_constant_disturbance() {
 #[test]
 fn diarc_meets_the_excavator_targets_under_the_gaussian_disturbance() {
     check_targets("excavator-gaussian", 0.05, 0.10);
+}
+
+/// Theorem 1A on the excavator (N = 4), as on the paper arm (tests/controller_evidence.rs):
+/// with the true `M`, `I` and `theta`, the step-1 robust condition (18)(i) stays within the
+/// scenario's `eps2` at every control sample (the premise the theorem needs of step 1), and
+/// `V3 = 1/2 z2^T M z2 + 1/2 I z3^T z3` ends under the bound (40) built from `eps2 + eps3`.
+/// The budgets are sized in the scenario files (docs/excavator.md, "Theorem 1A").
+fn check_theorem_1a(name: &str) {
+    let r = run(name);
+    let t = r.metrics.theorem_1a.expect("computed for diarc");
+    eprintln!("{name}: {t:#?}");
+    assert_eq!(t.stride, 1, "{name}: every control sample is checked");
+    assert!(
+        t.condition_18_max <= t.eps2,
+        "{name}: robust condition (18)(i): {} > eps2 = {}",
+        t.condition_18_max,
+        t.eps2
+    );
+    assert!(t.lambda_v > 0.0 && t.max_ratio.is_finite(), "{name}: {t:?}");
+    assert!(
+        t.final_ratio <= 1.0,
+        "{name}: V3 / bound at the end: {}",
+        t.final_ratio
+    );
+}
+
+#[test]
+fn lyapunov_function_ends_under_the_theorem_1a_bound_under_the_constant_disturbance() {
+    check_theorem_1a("excavator-constant");
+}
+
+#[test]
+fn lyapunov_function_ends_under_the_theorem_1a_bound_under_the_gaussian_disturbance() {
+    check_theorem_1a("excavator-gaussian");
 }
 
 #[test]
