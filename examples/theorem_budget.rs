@@ -9,6 +9,9 @@
 //! `cargo run --release --example theorem_budget -- PLAN [CSV]` (the CSV: a trace of the
 //! first line: t, V3 parts, bound, the (18)(i) terms per joint).
 
+// Per-joint formulas over several arrays read clearer by index (as in diarc-core).
+#![allow(clippy::needless_range_loop)]
+
 use std::io::Write;
 
 use diarc::core::arm::{determinant, payload_split};
