@@ -7,7 +7,9 @@
 //! `V3' = -z2^T K2 z2 - Ic z3^T K3 z3 + (18)(i) + (32)(i)` (finite difference of `V3`).
 //!
 //! `cargo run --release --example theorem_budget -- PLAN [CSV]` (the CSV: a trace of the
-//! first line: t, V3 parts, bound, the (18)(i) terms per joint).
+//! first line: t, V3 parts, bound, the (18)(i) terms per joint). A plan line, e.g.
+//! `excavator-constant controller.gains.ks3=10.0 controller.gains.eps3=1e5` (the figures of
+//! docs/excavator.md, "Theorem 1A", came from such lines).
 
 // Per-joint formulas over several arrays read clearer by index (as in diarc-core).
 #![allow(clippy::needless_range_loop)]
