@@ -12,7 +12,7 @@
 //! and the step it needs. The choice and its reasons are reported in the run's metrics.
 //!
 //! On both arms it is the estimate that decides, set by a joint velocity: the paper's stick
-//! (3 sub-steps) and the excavator's bucket (14; `step_doubling_errors` names the component).
+//! (3 sub-steps) and the excavator's bucket (15; `step_doubling_errors` names the component).
 //! The excavator's metrics would meet the 1e-8 agreement of `tests/plant_step_auto.rs` from 7
 //! sub-steps, but no criterion over the first periods tells it from the paper's arm at 2, which
 //! misses it (its final estimates' error grows 23 times over the run, the excavator's shrinks):
