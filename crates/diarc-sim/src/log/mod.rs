@@ -29,6 +29,9 @@ mod messages;
 mod non_finite;
 pub mod prefix;
 pub mod read;
+pub mod read_any;
+mod read_error;
+mod read_fields;
 pub mod read_record;
 mod schemas;
 mod view_messages;
@@ -105,6 +108,8 @@ pub const QUEUE_SAMPLES: usize = BATCH_SAMPLES * BATCHES;
 /// The `library` string written in the MCAP header.
 pub const LIBRARY: &str = concat!("diarc/", env!("CARGO_PKG_VERSION"));
 
+#[cfg(test)]
+mod read_tests;
 #[cfg(test)]
 mod schema_check;
 #[cfg(test)]

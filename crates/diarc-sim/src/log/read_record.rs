@@ -1,28 +1,33 @@
 //! The record of a run read back from its log: every sample from its three data messages, each
-//! signal of [`SIGNALS`] from its field (JSON numbers in shortest round-trip form parse back
-//! exactly; a field left out for a non-finite value is read from the message's `non_finite`
-//! list, bit for bit; an older log's `null` reads as NaN), with the log's metadata (the
-//! `scenario` TOML, the `outcome`). Chunk CRCs are validated. An unfinished log (a killed run)
-//! is read, with `partial`, up to its last complete record ([`complete_prefix`]).
+//! signal of `Sample::<N, P>::SIGNALS` from its field ([`super::read_fields`]), with the log's
+//! metadata (the `scenario` TOML, the `outcome`). Chunk CRCs are validated. An unfinished log
+//! (a killed run) is read, with `partial`, up to its last complete record
+//! ([`complete_prefix`]). [`LoggedRun<N, P>`] reads a log of an arm of `N` joints;
+//! [`AnyLoggedRun`](super::read_any::AnyLoggedRun) one of any arm, its scenario deciding `N`.
 
 use std::collections::BTreeMap;
 
+use diarc_core::sizes::{Joints, ParamSize};
 use mcap::read::{ChunkFlattener, Options};
 use mcap::records::Record as McapRecord;
 use serde_json::Value;
 
 use super::prefix::complete_prefix;
+pub use super::read_error::LogReadError;
+use super::read_fields::read_field;
+pub use super::read_fields::{non_finite, number_field};
+use crate::AnyScenario;
 use crate::record::{Record, Sample};
 use crate::scenario::Scenario;
-use crate::signals::{Access, DataChannel, SIGNALS, Shape, Signal};
+use crate::signals::DataChannel;
 
-/// What a log holds of its run.
+/// What a log of an arm of `N` joints holds of its run.
 #[derive(Debug, Clone, PartialEq)]
-pub struct LoggedRun {
+pub struct LoggedRun<const N: usize = 3, const P: usize = 4> {
     /// The scenario, from the `scenario` metadata.
-    pub scenario: Scenario,
+    pub scenario: Scenario<N, P>,
     /// The samples, from the data channels.
-    pub record: Record,
+    pub record: Record<N, P>,
     /// Every metadata record by name (a later record of a name replaces an earlier one).
     pub metadata: BTreeMap<String, BTreeMap<String, String>>,
     /// For an unfinished log read with `partial`, the bytes after its last complete record;
@@ -30,14 +35,22 @@ pub struct LoggedRun {
     pub ignored_bytes: Option<usize>,
 }
 
-impl LoggedRun {
+/// One data channel's messages, parsed, per channel in channel order.
+type ChannelMessages = [Vec<Value>; DataChannel::ALL.len()];
+
+/// A log's records before its samples are sized: the data messages, the metadata.
+pub(super) struct RawLog {
+    messages: ChannelMessages,
+    metadata: BTreeMap<String, BTreeMap<String, String>>,
+    ignored_bytes: Option<usize>,
+}
+
+impl RawLog {
     /// Read a log held in memory. An unfinished one (no footer) is an error unless `partial`.
-    /// A message whose array lengths do not match the samples' sizes ([`Sample::sizes`]) is an
-    /// error naming the sample and field.
-    pub fn from_bytes(bytes: &[u8], partial: bool) -> Result<Self, String> {
+    pub(super) fn from_bytes(bytes: &[u8], partial: bool) -> Result<Self, LogReadError> {
         let prefix = complete_prefix(bytes)?;
         if !prefix.finished && !partial {
-            return Err("the file is unfinished (no footer; a killed run?)".to_string());
+            return Err("the file is unfinished (no footer; a killed run?)".into());
         }
         let mut options = Options::ValidateChunkCrcs.into();
         if !prefix.finished {
@@ -46,7 +59,7 @@ impl LoggedRun {
         let records = ChunkFlattener::new_with_options(&bytes[..prefix.end], options)
             .map_err(|e| e.to_string())?;
         let mut channels: BTreeMap<u16, DataChannel> = BTreeMap::new();
-        let mut messages: [Vec<Value>; DataChannel::ALL.len()] = Default::default();
+        let mut messages: ChannelMessages = Default::default();
         let mut metadata = BTreeMap::new();
         for record in records {
             match record.map_err(|e| e.to_string())? {
@@ -71,23 +84,67 @@ impl LoggedRun {
         if prefix.finished {
             mcap::Summary::read(bytes).map_err(|e| e.to_string())?;
         }
-        let toml = metadata
-            .get("scenario")
-            .and_then(|m| m.get("toml"))
-            .ok_or("no `toml` in the `scenario` metadata")?;
-        let scenario =
-            Scenario::<3>::from_toml_str(toml).map_err(|e| format!("embedded scenario: {e}"))?;
         Ok(Self {
-            scenario,
-            record: samples(&messages)?,
+            messages,
             metadata,
             ignored_bytes: (!prefix.finished).then(|| prefix.ignored(bytes.len())),
+        })
+    }
+
+    /// The embedded scenario's TOML text.
+    fn scenario_toml(&self) -> Result<&str, LogReadError> {
+        self.metadata
+            .get("scenario")
+            .and_then(|m| m.get("toml"))
+            .map(String::as_str)
+            .ok_or_else(|| "no `toml` in the `scenario` metadata".into())
+    }
+
+    /// The embedded scenario, of any arm.
+    pub(super) fn any_scenario(&self) -> Result<AnyScenario, LogReadError> {
+        AnyScenario::from_toml_str(self.scenario_toml()?)
+            .map_err(|e| format!("embedded scenario: {e}").into())
+    }
+}
+
+impl<const N: usize, const P: usize> LoggedRun<N, P>
+where
+    Joints<N>: ParamSize<P>,
+{
+    /// Read a log of an arm of `N` joints held in memory. An unfinished one (no footer) is an
+    /// error unless `partial`; so is a log whose scenario is of another joint count
+    /// ([`LogReadError::JointCount`]) and a message whose array lengths do not match the
+    /// samples' sizes ([`LogReadError::WrongSize`], naming the sample, channel and field).
+    pub fn from_bytes(bytes: &[u8], partial: bool) -> Result<Self, LogReadError> {
+        let raw = RawLog::from_bytes(bytes, partial)?;
+        let any = raw.any_scenario()?;
+        if any.joint_count() != N {
+            return Err(LogReadError::JointCount {
+                scenario: any.name().to_string(),
+                found: any.joint_count(),
+                expected: N,
+            });
+        }
+        let scenario = Scenario::<N, P>::from_toml_str(raw.scenario_toml()?)
+            .map_err(|e| format!("embedded scenario: {e}"))?;
+        Self::from_raw(scenario, raw)
+    }
+
+    /// The run of `scenario` (the log's, of `N` joints) from the log's records.
+    pub(super) fn from_raw(scenario: Scenario<N, P>, raw: RawLog) -> Result<Self, LogReadError> {
+        Ok(Self {
+            scenario,
+            record: samples(&raw.messages)?,
+            metadata: raw.metadata,
+            ignored_bytes: raw.ignored_bytes,
         })
     }
 }
 
 /// The samples from the data channels' messages (one per channel and sample).
-fn samples(messages: &[Vec<Value>; DataChannel::ALL.len()]) -> Result<Record, String> {
+fn samples<const N: usize, const P: usize>(
+    messages: &ChannelMessages,
+) -> Result<Record<N, P>, LogReadError> {
     let count = messages[0].len();
     if messages.iter().any(|m| m.len() != count) {
         let counts: Vec<String> = DataChannel::ALL
@@ -95,114 +152,25 @@ fn samples(messages: &[Vec<Value>; DataChannel::ALL.len()]) -> Result<Record, St
             .zip(messages)
             .map(|(d, m)| format!("{} {}", m.len(), d.topic()))
             .collect();
-        return Err(format!("unequal message counts: {}", counts.join(", ")));
+        return Err(format!("unequal message counts: {}", counts.join(", ")).into());
     }
     let mut record = Record::with_capacity(count);
     let [arm, internals, estimator] = messages;
     for (k, ((a, c), e)) in arm.iter().zip(internals).zip(estimator).enumerate() {
-        record.push(sample([a, c, e]).map_err(|m| format!("sample {k}: {m}"))?);
+        record.push(sample([a, c, e]).map_err(|m| m.at_sample(k))?);
     }
     Ok(record)
 }
 
-/// One sample from its data messages (in channel order).
-pub fn sample(messages: [&Value; DataChannel::ALL.len()]) -> Result<Sample, String> {
-    let mut s = Sample::<3>::default();
-    for signal in &SIGNALS {
+/// One sample of an arm of `N` joints from its data messages (in channel order).
+pub fn sample<const N: usize, const P: usize>(
+    messages: [&Value; DataChannel::ALL.len()],
+) -> Result<Sample<N, P>, LogReadError> {
+    let mut s = Sample::<N, P>::default();
+    for signal in &Sample::<N, P>::SIGNALS {
         read_field(signal, messages[signal.channel.index()], &mut s)?;
     }
     // Not logged: the controller's error from the measured angles; the true one stands in.
     s.diagnostics.z1 = s.z1;
     Ok(s)
-}
-
-/// Read `signal` from its message `v` into `s`.
-fn read_field(signal: &Signal, v: &Value, s: &mut Sample) -> Result<(), String> {
-    let key = signal.name;
-    match signal.access {
-        Access::Numbers { get_mut, .. } if signal.shape == Shape::Scalar => {
-            get_mut(s)[0] = number_field(v, key)?;
-        }
-        Access::Numbers { get_mut, .. } => {
-            let out = get_mut(s);
-            match v.get(key) {
-                Some(x) => numbers(x, key, out)?,
-                None => {
-                    let values = non_finite(v, key, out.len())?;
-                    out.copy_from_slice(&values.ok_or_else(|| format!("no `{key}`"))?);
-                }
-            }
-        }
-        Access::Flag { get_mut, .. } => {
-            *get_mut(s) = v
-                .get(key)
-                .and_then(Value::as_bool)
-                .ok_or_else(|| format!("`{key}` is not a boolean"))?;
-        }
-        Access::Count { get_mut, .. } => {
-            *get_mut(s) = v
-                .get(key)
-                .and_then(Value::as_u64)
-                .ok_or_else(|| format!("`{key}` is not an unsigned integer"))?;
-        }
-    }
-    Ok(())
-}
-
-/// A JSON number, or NaN for `null` (what logs before the `non_finite` field wrote for NaN or
-/// infinity).
-fn json_number(x: &Value) -> Option<f64> {
-    match x {
-        Value::Null => Some(f64::NAN),
-        x => x.as_f64(),
-    }
-}
-
-/// The number field `key` of the JSON object `v` (from `non_finite` if `v` left it out).
-pub fn number_field(v: &Value, key: &str) -> Result<f64, String> {
-    match v.get(key) {
-        Some(x) => json_number(x).ok_or_else(|| format!("`{key}` is not a number")),
-        None => non_finite(v, key, 1)?
-            .map(|x| x[0])
-            .ok_or_else(|| format!("no `{key}`")),
-    }
-}
-
-/// An array of `out.len()` numbers into `out`.
-fn numbers(x: &Value, key: &str, out: &mut [f64]) -> Result<(), String> {
-    let n = out.len();
-    let a = x
-        .as_array()
-        .filter(|a| a.len() == n)
-        .ok_or_else(|| format!("`{key}` is not an array of {n} numbers"))?;
-    for (o, x) in out.iter_mut().zip(a) {
-        *o = json_number(x).ok_or_else(|| format!("`{key}` is not an array of numbers"))?;
-    }
-    Ok(())
-}
-
-/// The `n` values of the number field `key` that its message left out (a NaN or infinity in
-/// it) and listed as text in `non_finite`, if it did.
-pub fn non_finite(v: &Value, key: &str, n: usize) -> Result<Option<Vec<f64>>, String> {
-    let Some(entry) = v
-        .get("non_finite")
-        .and_then(Value::as_array)
-        .and_then(|list| {
-            list.iter()
-                .find(|e| e.get("field") == Some(&Value::from(key)))
-        })
-    else {
-        return Ok(None);
-    };
-    let bad = || format!("`non_finite` entry of `{key}` is not {n} numbers as text");
-    let texts = entry
-        .get("values")
-        .and_then(Value::as_array)
-        .filter(|a| a.len() == n)
-        .ok_or_else(bad)?;
-    texts
-        .iter()
-        .map(|t| t.as_str().and_then(|t| t.parse().ok()).ok_or_else(bad))
-        .collect::<Result<Vec<f64>, String>>()
-        .map(Some)
 }

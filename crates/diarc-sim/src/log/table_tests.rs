@@ -124,7 +124,7 @@ fn every_signal_round_trips_bit_for_bit_through_a_log() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("run.mcap");
     let logged = log_run_with_a_non_finite_end(&path);
-    let read = LoggedRun::from_bytes(&std::fs::read(&path).unwrap(), false).unwrap();
+    let read = LoggedRun::<3>::from_bytes(&std::fs::read(&path).unwrap(), false).unwrap();
     assert_eq!(read.ignored_bytes, None);
     assert_eq!(read.record.len(), logged.len());
     for (k, (a, b)) in logged
@@ -159,11 +159,15 @@ fn a_sample_with_a_wrong_array_length_is_refused_naming_the_field() {
         .unwrap()
         .push(1.0.into());
     let [a, c, e] = &messages;
-    let error = super::read_record::sample([a, c, e]).unwrap_err();
+    let error = super::read_record::sample::<3, 4>([a, c, e]).unwrap_err();
     let joints = Sample::<3>::default().sizes().joints;
     assert_eq!(
-        error,
-        format!("`p_rod` is not an array of {joints} numbers")
+        error.to_string(),
+        format!(
+            "sample 0: `p_rod` on /arm/state has {} values, but the log's scenario is of a \
+             {joints}-joint arm, which gives it {joints}",
+            joints + 1
+        )
     );
 }
 
