@@ -52,7 +52,7 @@ impl Default for PythonInterrupt {
     }
 }
 
-impl RunObserver for PythonInterrupt {
+impl<const N: usize, const P: usize> RunObserver<N, P> for PythonInterrupt {
     fn on_progress(&mut self, _t: f64) -> Result<(), SimError> {
         self.check()
     }

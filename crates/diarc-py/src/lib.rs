@@ -7,12 +7,14 @@
 //! * [`dynamics`]: model-first functions of equation (1), Pinocchio style:
 //!   `diarc.mass_matrix(model, q, payload_mass=0.0)`, ...
 //! * [`payload`]: the payload split (2) and determinant/adjugate coefficients (3)-(4).
-//! * [`scenario`]: scenario arguments (built-in name, path, dict) and overrides;
+//! * [`scenario`]: scenario arguments (built-in name, path, dict; any arm) and overrides;
 //!   `diarc.scenarios()`, `diarc.default_scenario()`, `diarc.load_scenario(path)`.
-//! * [`run`]: `diarc.run(scenario, **overrides)`, the whole run with the GIL released,
-//!   returning `diarc.Result` (pure Python, `python/diarc/_result.py`).
+//! * [`run`]: `diarc.run(scenario, **overrides)`, the whole run of a scenario of any joint
+//!   count with the GIL released, returning `diarc.Result` (pure Python,
+//!   `python/diarc/_result.py`) over the native record of [`run_data`].
 //! * [`sweep`]: the natives of `diarc.sweep` (validate a sweep, run a batch of points).
-//! * [`mcap_io`]: `Result.write_mcap(path)` and `diarc.read_mcap(path)`, MCAP logs.
+//! * [`mcap_io`]: `diarc.read_mcap(path)`, MCAP logs of any joint count ([`run_data`]:
+//!   `Result.write_mcap(path)`).
 //! * [`plant`]: `diarc.Plant` (the true plant `x' = f(t, x, u, T)` of a scenario or of a
 //!   model of any joint count) and the cylinder kinematics.
 //! * [`controller`]: `diarc.Controller` (any controller of any joint count, stepped from
@@ -39,6 +41,7 @@ pub mod payload;
 pub mod plant;
 mod plant_build;
 pub mod run;
+pub mod run_data;
 pub mod scenario;
 mod settings_dict;
 pub mod sweep;
@@ -65,7 +68,7 @@ fn _diarc(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<plant::Plant>()?;
     m.add_class::<controller::Controller>()?;
     m.add_class::<control_step::ControlStep>()?;
-    m.add_class::<mcap_io::RunData>()?;
+    m.add_class::<run_data::RunData>()?;
     m.add_function(wrap_pyfunction!(run::run, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_run, m)?)?;

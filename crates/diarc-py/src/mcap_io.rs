@@ -1,68 +1,29 @@
-//! MCAP logs from Python: `Result.write_mcap(path)` (the recorded samples through the
-//! simulator's [`McapLogger`], no re-run) and `diarc.read_mcap(path)` (a log written by the CLI
-//! or by `write_mcap`, read back with chunk CRCs validated, into the same `diarc.Result`).
+//! MCAP logs from Python: `diarc.read_mcap(path)` reads a log of an arm of any joint count
+//! (written by the CLI or by `Result.write_mcap`, [`crate::run_data`]) back with chunk CRCs
+//! validated, into the same `diarc.Result`: the embedded scenario decides `N`
+//! ([`AnyLoggedRun`]).
 //!
 //! Every field of a `Result` is in the log: the samples from `/arm/state`,
 //! `/controller/internals` and `/estimator`, read by [`LoggedRun`] (every signal of
-//! `diarc_sim::signals::SIGNALS` bit for bit), the scenario from the `scenario` metadata (TOML)
+//! `Sample::<N, P>::SIGNALS` bit for bit), the scenario from the `scenario` metadata (TOML)
 //! and the outcome and metrics from the `outcome` metadata. An unfinished log (a killed run: no footer, no `outcome` metadata) is rejected, or with
 //! `partial=True` read up to its last complete record (see [`diarc_sim::log::prefix`]).
 
 use std::path::{Path, PathBuf};
 
-use diarc_sim::log::McapLogger;
+use diarc_core::sizes::{Joints, ParamSize};
 use diarc_sim::log::prefix::complete_prefix;
+use diarc_sim::log::read_any::AnyLoggedRun;
 use diarc_sim::log::read_record::{LoggedRun, number_field};
-use diarc_sim::{Metrics, Outcome, Record, RunObserver, Scenario, SimError};
+use diarc_sim::{Metrics, Outcome, Record, Scenario};
 use pyo3::exceptions::{PyFileNotFoundError, PyOSError};
 use pyo3::prelude::*;
 use serde_json::Value;
 
-use crate::errors::{DiarcError, sim_error};
+use crate::any_n::with_n;
+use crate::errors::DiarcError;
 use crate::run::{Finished, to_result};
-
-/// What `Result.write_mcap` needs: the scenario, the recorded samples, the outcome and the
-/// metrics (`None` only for a log whose metrics do not parse, e.g. a NaN metric).
-#[pyclass(frozen, module = "diarc._diarc", name = "_RunData")]
-pub(crate) struct RunData {
-    pub(crate) scenario: Scenario,
-    pub(crate) record: Record,
-    pub(crate) outcome: Outcome,
-    pub(crate) metrics: Option<Metrics>,
-}
-
-#[pymethods]
-impl RunData {
-    /// Write the run as an MCAP log at `path` (see `Result.write_mcap`).
-    fn write_mcap(&self, py: Python<'_>, path: PathBuf) -> PyResult<()> {
-        let Some(metrics) = &self.metrics else {
-            return Err(DiarcError::new_err(
-                "this result's metrics could not be read from its log; it cannot be re-written",
-            ));
-        };
-        py.detach(|| write(&path, &self.scenario, &self.record, &self.outcome, metrics))
-            .map_err(|e| match e {
-                SimError::Io { .. } => PyOSError::new_err(e.to_string()),
-                e => sim_error(py, &e),
-            })
-    }
-}
-
-fn write(
-    path: &Path,
-    scenario: &Scenario,
-    record: &Record,
-    outcome: &Outcome,
-    metrics: &Metrics,
-) -> Result<(), SimError> {
-    let mut logger = McapLogger::create(path, scenario)?;
-    logger.on_start(scenario);
-    for s in record.samples() {
-        logger.on_sample(s)?;
-    }
-    logger.on_finish(outcome, metrics);
-    logger.close().map(|_| ())
-}
+use crate::run_data::{AnyRunParts, RunParts};
 
 /// A read failure: the file is missing or unreadable, or not a valid diarc log.
 enum ReadError {
@@ -109,7 +70,16 @@ fn parse(bytes: &[u8], partial: bool) -> Result<Finished, String> {
                 .to_string(),
         );
     }
-    let run = LoggedRun::from_bytes(bytes, partial)?;
+    let run = AnyLoggedRun::from_bytes(bytes, partial).map_err(|e| e.to_string())?;
+    with_n!(AnyLoggedRun, run, r => finished(r))
+}
+
+/// The result of a log read as an arm of `N` joints.
+fn finished<const N: usize, const P: usize>(run: LoggedRun<N, P>) -> Result<Finished, String>
+where
+    Joints<N>: ParamSize<P>,
+    AnyRunParts: From<RunParts<N, P>>,
+{
     if let Some(ignored) = run.ignored_bytes {
         return unfinished(run.scenario, run.record, ignored);
     }
@@ -123,23 +93,27 @@ fn parse(bytes: &[u8], partial: bool) -> Result<Finished, String> {
     let outcome = parse_outcome(&outcome_json)?;
     let summary = meta("metrics")?.clone();
     let metrics = serde_json::from_str::<Metrics>(&summary).ok();
-    Ok(Finished::from_parts(
-        run.scenario,
-        run.record,
+    let parts = RunParts {
+        scenario: run.scenario,
+        record: run.record,
         outcome,
         metrics,
-        summary,
-        outcome_json,
-    ))
+    };
+    Ok(Finished::from_parts(parts, summary, outcome_json))
 }
 
 /// The result of an unfinished log: its samples; the outcome `aborted` at the last recovered
 /// sample (s) with the reason; a summary without metrics (never written): `scenario`,
 /// `joint_names`, `truncated`, `ignored_bytes` and `samples`.
-fn unfinished(scenario: Scenario, record: Record, ignored: usize) -> Result<Finished, String> {
-    let arm = scenario
-        .load_arm()
-        .map_err(|e| format!("embedded scenario: {e}"))?;
+fn unfinished<const N: usize, const P: usize>(
+    scenario: Scenario<N, P>,
+    record: Record<N, P>,
+    ignored: usize,
+) -> Result<Finished, String>
+where
+    Joints<N>: ParamSize<P>,
+    AnyRunParts: From<RunParts<N, P>>,
+{
     let outcome = Outcome::Aborted {
         time: record.last().map_or(0.0, |s| s.t),
         reason: format!(
@@ -148,17 +122,20 @@ fn unfinished(scenario: Scenario, record: Record, ignored: usize) -> Result<Fini
     };
     let summary = serde_json::json!({
         "scenario": scenario.name,
-        "joint_names": arm.joint_names(),
+        "joint_names": scenario.joint_names(),
         "truncated": true,
         "ignored_bytes": ignored,
         "samples": record.len(),
     });
     let outcome_json = serde_json::to_string(&outcome).expect("outcomes serialise");
-    Ok(Finished::from_parts(
+    let parts = RunParts {
         scenario,
         record,
         outcome,
-        None,
+        metrics: None,
+    };
+    Ok(Finished::from_parts(
+        parts,
         summary.to_string(),
         outcome_json,
     ))

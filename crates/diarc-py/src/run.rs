@@ -1,12 +1,14 @@
-//! `diarc.run`: a whole closed-loop run with the GIL released, its record turned into
-//! time-major NumPy arrays once, one per signal of `diarc_sim::signals::SIGNALS` under its
-//! name (the column buffers are built outside the GIL and handed to NumPy without a copy), and wrapped in the pure-Python `diarc.Result`.
+//! `diarc.run`: a whole closed-loop run of a scenario of any joint count `N` with the GIL
+//! released, its record turned into time-major NumPy arrays once, one per signal of
+//! `Sample::<N, P>::SIGNALS` under its name, `(T,)`, `(T, N)` or `(T, N + 1)` (the column
+//! buffers are built outside the GIL and handed to NumPy without a copy), and wrapped in the
+//! pure-Python `diarc.Result`.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use diarc_sim::signals::{Access, SIGNALS, Shape, Signal, Sizes};
 use diarc_sim::{
-    Metrics, Outcome, Record, RunObserver, RunResult, Sample, Scenario, SimError, Simulation,
+    AnyScenario, Record, RunResult, Sample, Scenario, SimError, Simulation, with_scenario,
 };
 use numpy::IntoPyArray;
 use numpy::ndarray::{Array1, Array2};
@@ -14,10 +16,11 @@ use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
 use pyo3::types::{PyDict, PyTuple, PyType};
 
+use crate::any_n::with_n;
 use crate::errors::{panic_error, panic_message, sim_error};
 use crate::interrupt::PythonInterrupt;
-use crate::mcap_io::RunData;
-use crate::scenario::{resolve, to_dict};
+use crate::run_data::{AnyRunParts, RunData, RunParts};
+use crate::scenario::{resolve_any, to_dict};
 
 /// One signal's values over a run, `(T,)` or `(T, len)`.
 enum Column {
@@ -28,14 +31,18 @@ enum Column {
 }
 
 impl Column {
-    /// `signal`'s values in `record` (whose samples have `sizes`).
-    fn of(signal: &Signal, record: &Record, sizes: Sizes) -> Self {
+    /// `signal`'s values in `record`, of an arm of `N` joints.
+    fn of<const N: usize, const P: usize>(signal: &Signal<N, P>, record: &Record<N, P>) -> Self {
         let samples = record.samples();
         match signal.access {
             Access::Numbers { get, .. } if signal.shape == Shape::Scalar => {
                 Column::Numbers(samples.iter().map(|s| get(s)[0]).collect())
             }
             Access::Numbers { .. } => {
+                let sizes = Sizes {
+                    joints: N,
+                    params: P,
+                };
                 let shape = (samples.len(), signal.len(sizes));
                 let rows = Array2::from_shape_vec(shape, signal.series(record));
                 Column::Rows(rows.expect("T x len values"))
@@ -78,49 +85,45 @@ pub(crate) fn signal_table(py: Python<'_>) -> PyResult<Bound<'_, PyTuple>> {
 
 /// A finished run with its record laid out column by column (built without the GIL).
 pub(crate) struct Finished {
-    data: RunData,
+    data: AnyRunParts,
     /// The metrics and the outcome as JSON.
     summary: String,
     outcome: String,
-    /// One column per signal of `SIGNALS`, in order.
+    /// One column per signal of `SIGNALS`, in order, sized for the run's arm.
     columns: Vec<Column>,
 }
 
 impl Finished {
-    fn new(scenario: Scenario, run: RunResult) -> Self {
+    fn new<const N: usize, const P: usize>(scenario: Scenario<N, P>, run: RunResult<N, P>) -> Self
+    where
+        AnyRunParts: From<RunParts<N, P>>,
+    {
         let summary = serde_json::to_string(&run.metrics).expect("metrics serialise");
         let outcome = serde_json::to_string(&run.outcome).expect("outcomes serialise");
-        Self::from_parts(
+        let parts = RunParts {
             scenario,
-            run.record,
-            run.outcome,
-            Some(run.metrics),
-            summary,
-            outcome,
-        )
+            record: run.record,
+            outcome: run.outcome,
+            metrics: Some(run.metrics),
+        };
+        Self::from_parts(parts, summary, outcome)
     }
 
     /// From the parts of a run (`summary` and `outcome` as JSON), e.g. read from a log.
-    pub(crate) fn from_parts(
-        scenario: Scenario,
-        record: Record,
-        outcome_value: Outcome,
-        metrics: Option<Metrics>,
+    pub(crate) fn from_parts<const N: usize, const P: usize>(
+        parts: RunParts<N, P>,
         summary: String,
         outcome: String,
-    ) -> Self {
-        let sizes = Sample::<3>::default().sizes();
-        let columns = SIGNALS
+    ) -> Self
+    where
+        AnyRunParts: From<RunParts<N, P>>,
+    {
+        let columns = Sample::<N, P>::SIGNALS
             .iter()
-            .map(|signal| Column::of(signal, &record, sizes))
+            .map(|signal| Column::of(signal, &parts.record))
             .collect();
         Self {
-            data: RunData {
-                scenario,
-                record,
-                outcome: outcome_value,
-                metrics,
-            },
+            data: parts.into(),
             summary,
             outcome,
             columns,
@@ -152,21 +155,23 @@ impl Finished {
 
 /// A finished run once its arrays are handed over.
 struct Handed {
-    data: RunData,
+    data: AnyRunParts,
     summary: String,
     outcome: String,
 }
 
-/// Build the simulation and run it to the end, observed by `observer`; catches panics (a
-/// diarc bug) as errors.
+/// Build the simulation of `scenario` (any joint count) and run it to the end, observed by
+/// `observer`; catches panics (a diarc bug) as errors.
 pub(crate) fn simulate(
-    scenario: Scenario,
-    observer: &mut dyn RunObserver,
+    scenario: AnyScenario,
+    observer: &mut PythonInterrupt,
 ) -> Result<Result<Finished, SimError>, String> {
     catch_unwind(AssertUnwindSafe(move || {
-        let sim = Simulation::new(scenario)?;
-        let run = sim.run_scenario(observer)?;
-        Ok(Finished::new(sim.scenario().clone(), run))
+        with_scenario!(scenario, s => {
+            let sim = Simulation::new(s)?;
+            let run = sim.run_scenario(observer)?;
+            Ok(Finished::new(sim.scenario().clone(), run))
+        })
     }))
     .map_err(|payload| panic_message(payload.as_ref()))
 }
@@ -184,15 +189,15 @@ pub(crate) fn to_result<'py>(py: Python<'py>, finished: Finished) -> PyResult<Bo
     let json = py.import("json")?;
     let summary = json.call_method1("loads", (rest.summary,))?;
     let outcome_details = json.call_method1("loads", (rest.outcome,))?;
-    let message = rest.data.outcome.to_string();
-    let scenario = to_dict(py, &rest.data.scenario)?;
+    let message = rest.data.outcome().to_string();
+    let scenario = with_n!(AnyRunParts, &rest.data, r => to_dict(py, &r.scenario))?;
     result_type(py)?.call1((
         arrays,
         summary,
         outcome_details,
         message,
         scenario,
-        Bound::new(py, rest.data)?,
+        Bound::new(py, RunData { inner: rest.data })?,
     ))
 }
 
@@ -207,7 +212,7 @@ pub(crate) fn run<'py>(
     overrides: Option<&Bound<'py, PyDict>>,
     settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let scenario = resolve(scenario, overrides, settings)?;
+    let scenario = resolve_any(scenario, overrides, settings)?;
     let mut interrupt = PythonInterrupt::new();
     let outcome = py.detach(|| simulate(scenario, &mut interrupt));
     if let Some(e) = interrupt.raised {

@@ -1,15 +1,17 @@
 //! Scenarios at the Python boundary: what a `scenario` argument may be (`None`, a built-in
-//! name, a path to a TOML/JSON file, or a dict of the scenario schema) and how overrides apply.
+//! name, a path to a TOML/JSON file, or a dict of the scenario schema), of an arm of any joint
+//! count ([`AnyScenario`]), and how overrides apply.
 //!
-//! Dicts pass through serde (`Scenario::from_json_str`): a partial dict is merged over the
-//! defaults table by table, exactly like a partial scenario file, and unknown keys are
+//! Dicts pass through serde (`AnyScenario::from_json_str`): a partial dict is merged over its
+//! arm's defaults table by table, exactly like a partial scenario file, and unknown keys are
 //! rejected; there is no hand-mirrored settings class. Overrides are `(dotted.path, value)`
 //! pairs applied with `Scenario::apply_overrides` (the CLI's `--set`), the value converted
 //! from Python to a TOML value.
 
 use std::path::PathBuf;
 
-use diarc_sim::Scenario;
+use diarc_core::sizes::{Joints, ParamSize};
+use diarc_sim::{AnyScenario, Scenario};
 use pyo3::exceptions::{PyFileNotFoundError, PyTypeError};
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
@@ -20,23 +22,23 @@ use crate::errors::{scenario_error, sim_error};
 /// The default built-in scenario.
 pub(crate) const DEFAULT_SCENARIO: &str = "paper-constant";
 
-/// Resolve a `scenario` argument, then apply `overrides` (a mapping of dotted paths to values)
-/// and `settings` (keyword arguments, `__` standing for `.`), in that order.
-pub(crate) fn resolve(
+/// Resolve a `scenario` argument of any arm, then apply `overrides` (a mapping of dotted
+/// paths to values) and `settings` (keyword arguments, `__` standing for `.`), in that order.
+pub(crate) fn resolve_any(
     scenario: Option<&Bound<'_, PyAny>>,
     overrides: Option<&Bound<'_, PyDict>>,
     settings: Option<&Bound<'_, PyDict>>,
-) -> PyResult<Scenario> {
+) -> PyResult<AnyScenario> {
     let scenario = scenario.filter(|s| !s.is_none());
     let py = match scenario {
         Some(s) => s.py(),
         None => match overrides.or(settings) {
             Some(d) => d.py(),
-            None => return builtin_or_err(None),
+            None => return Python::attach(default_scenario_of).map(AnyScenario::from),
         },
     };
     let mut s = match scenario {
-        None => builtin_or_err(Some(py))?,
+        None => default_scenario_of(py)?.into(),
         Some(obj) => from_object(obj)?,
     };
     let mut pairs: Vec<(String, String)> = Vec::new();
@@ -58,32 +60,53 @@ pub(crate) fn resolve(
     Ok(s)
 }
 
-fn builtin_or_err(py: Option<Python<'_>>) -> PyResult<Scenario> {
-    Scenario::<3>::builtin(DEFAULT_SCENARIO).map_err(|e| match py {
-        Some(py) => sim_error(py, &e),
-        None => Python::attach(|py| sim_error(py, &e)),
-    })
+/// [`resolve_any`] for the calls that take a scenario of the paper's 3-joint arm
+/// (`Plant(scenario)`, `Controller(scenario)`, `cylinder_kinematics`); another arm's raises
+/// `diarc.ScenarioError` on `arm.urdf` naming its joint count.
+pub(crate) fn resolve(
+    scenario: Option<&Bound<'_, PyAny>>,
+    overrides: Option<&Bound<'_, PyDict>>,
+    settings: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Scenario> {
+    match resolve_any(scenario, overrides, settings)? {
+        AnyScenario::J3(s) => Ok(s),
+        other => Err(Python::attach(|py| {
+            let message = format!(
+                "arm.urdf: scenario `{}` is of a {}-joint arm; this call takes a scenario of \
+                 the paper's 3-joint arm (use Plant.from_model / Controller.from_model for \
+                 an arm of any joint count, or diarc.run)",
+                other.name(),
+                other.joint_count()
+            );
+            scenario_error(py, &message, Some("arm.urdf"))
+        })),
+    }
 }
 
-/// A scenario from a name, a path or a dict.
-fn from_object(obj: &Bound<'_, PyAny>) -> PyResult<Scenario> {
+/// The default scenario (`paper-constant`).
+fn default_scenario_of(py: Python<'_>) -> PyResult<Scenario> {
+    Scenario::<3>::builtin(DEFAULT_SCENARIO).map_err(|e| sim_error(py, &e))
+}
+
+/// A scenario from a name, a path or a dict, of any arm (a dict over its arm's defaults).
+fn from_object(obj: &Bound<'_, PyAny>) -> PyResult<AnyScenario> {
     let py = obj.py();
     if obj.is_instance_of::<PyDict>() {
         let json = to_json(obj, "")?;
-        return Scenario::<3>::from_json_str(&json.to_string()).map_err(|e| sim_error(py, &e));
+        return AnyScenario::from_json_str(&json.to_string()).map_err(|e| sim_error(py, &e));
     }
     if let Ok(name) = obj.cast::<PyString>() {
         let name = name.to_cow()?;
         let name: &str = &name;
-        if diarc_sim::scenario::builtin_names_for(3).contains(&name) {
-            return Scenario::<3>::builtin(name).map_err(|e| sim_error(py, &e));
+        if diarc_sim::scenario::builtin_names().contains(&name) {
+            return AnyScenario::builtin(name).map_err(|e| sim_error(py, &e));
         }
         let looks_like_path = name.contains(['/', '\\'])
             || name.ends_with(".toml")
             || name.ends_with(".json")
             || PathBuf::from(name).exists();
         if !looks_like_path {
-            return Scenario::<3>::builtin(name).map_err(|e| sim_error(py, &e));
+            return AnyScenario::builtin(name).map_err(|e| sim_error(py, &e));
         }
     }
     let path: PathBuf = obj.extract().map_err(|_| {
@@ -98,8 +121,8 @@ fn from_object(obj: &Bound<'_, PyAny>) -> PyResult<Scenario> {
     from_path(py, path)
 }
 
-/// A scenario file (`.json` as JSON, anything else as TOML) over the defaults.
-pub(crate) fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<Scenario> {
+/// A scenario file (`.json` as JSON, anything else as TOML) over its arm's defaults.
+pub(crate) fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<AnyScenario> {
     if !path.is_file() {
         return Err(PyFileNotFoundError::new_err((
             2,
@@ -107,13 +130,23 @@ pub(crate) fn from_path(py: Python<'_>, path: PathBuf) -> PyResult<Scenario> {
             path.display().to_string(),
         )));
     }
-    Scenario::<3>::from_file(&path).map_err(|e| sim_error(py, &e))
+    AnyScenario::from_file(&path).map_err(|e| sim_error(py, &e))
 }
 
 /// The complete scenario as a Python dict (through its JSON form).
-pub(crate) fn to_dict<'py>(py: Python<'py>, s: &Scenario) -> PyResult<Bound<'py, PyAny>> {
-    py.import("json")?
-        .call_method1("loads", (s.to_json_string(),))
+pub(crate) fn to_dict<'py, const N: usize, const P: usize>(
+    py: Python<'py>,
+    s: &Scenario<N, P>,
+) -> PyResult<Bound<'py, PyAny>>
+where
+    Joints<N>: ParamSize<P>,
+{
+    json_to_dict(py, s.to_json_string())
+}
+
+/// A scenario's JSON text as a Python dict.
+fn json_to_dict(py: Python<'_>, json: String) -> PyResult<Bound<'_, PyAny>> {
+    py.import("json")?.call_method1("loads", (json,))
 }
 
 /// A Python value (dict, list, tuple, str, bool, int, float, NumPy array or scalar) as JSON;
@@ -220,21 +253,21 @@ fn toml_value_text(obj: &Bound<'_, PyAny>, path: &str) -> PyResult<String> {
     Ok(value.to_string())
 }
 
-/// `diarc.scenarios()`: the names of the built-in scenarios of the paper's arm, the default
-/// first (Python runs 3-joint scenarios; the excavator's are run by the `diarc` command line).
+/// `diarc.scenarios()`: the names of the built-in scenarios of every arm, the default
+/// (`paper-constant`) first.
 #[pyfunction]
 pub(crate) fn scenarios() -> Vec<&'static str> {
-    diarc_sim::scenario::builtin_names_for(3)
+    diarc_sim::scenario::builtin_names().to_vec()
 }
 
 /// `diarc.default_scenario()`: the complete default scenario (`paper-constant`) as a dict.
 #[pyfunction]
 pub(crate) fn default_scenario(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
-    to_dict(py, &builtin_or_err(Some(py))?)
+    to_dict(py, &default_scenario_of(py)?)
 }
 
-/// `diarc.load_scenario(path_or_name)`: a scenario file (or built-in name) completed with the
-/// defaults and validated, as a dict.
+/// `diarc.load_scenario(path_or_name)`: a scenario file (or built-in name, or dict) of any
+/// arm, completed with its arm's defaults and validated, as a dict.
 #[pyfunction]
 #[pyo3(signature = (scenario, *, overrides = None, **settings))]
 pub(crate) fn load_scenario<'py>(
@@ -242,6 +275,6 @@ pub(crate) fn load_scenario<'py>(
     overrides: Option<&Bound<'py, PyDict>>,
     settings: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let s = resolve(Some(scenario), overrides, settings)?;
-    to_dict(scenario.py(), &s)
+    let s = resolve_any(Some(scenario), overrides, settings)?;
+    json_to_dict(scenario.py(), s.to_json_string())
 }

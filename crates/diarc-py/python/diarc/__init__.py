@@ -1,4 +1,4 @@
-"""diarc: integrated direct/indirect adaptive robust control (DIARC) of a 3-DOF hydraulic arm.
+"""diarc: integrated direct/indirect adaptive robust control (DIARC) of hydraulic arms.
 
 Mohanty & Yao, "Integrated direct/indirect adaptive robust control of multi-DOF hydraulic
 robotic arms" (IMECE2007-41891). The numerics live in Rust (``diarc._diarc``); this package
@@ -9,7 +9,8 @@ Runs (the GIL is released for the whole run)::
     import diarc
     result = diarc.run("paper-constant", duration=2.0)            # built-in name, path or dict
     result = diarc.run(overrides={"controller.kind": "pid"}, duration=2.0)
-    result.z1              # (T, 3) tracking error [rad]
+    result.z1              # (T, N) tracking error [rad]: N = 3 joints here
+    exc = diarc.run("excavator-constant", duration=1.0)           # any arm: (T, 4) arrays
     result.summary         # the CLI's summary metrics
     result.write_mcap("run.mcap")                                  # the CLI's MCAP log
     df = diarc.sweep("study.toml", jobs=2)      # a sweep file to a DataFrame (or client=Dask)

@@ -377,7 +377,9 @@ def adjugate_coefficients(model: Model, q: _Vec3) -> _Array:
 # --- scenarios --------------------------------------------------------------------------------
 
 def scenarios() -> list[str]:
-    """Names of the built-in scenarios, the default (``"paper-constant"``) first."""
+    """Names of the built-in scenarios of every arm, the default (``"paper-constant"``) first:
+    the paper's 3-joint arm and the 4-joint excavator (``"excavator-constant"``,
+    ``"excavator-gaussian"``)."""
 
 def default_scenario() -> dict[str, Any]:
     """The complete default scenario (``"paper-constant"``) as a dict (the TOML schema).
@@ -389,14 +391,15 @@ def default_scenario() -> dict[str, Any]:
 def load_scenario(
     scenario: _Scenario, *, overrides: Mapping[str, Any] | None = None, **settings: Any
 ) -> dict[str, Any]:
-    """Read a scenario (a file path, a built-in name or a dict), complete it with the defaults,
-    apply the overrides and validate it.
+    """Read a scenario of any arm (a file path, a built-in name or a dict), complete it with
+    its arm's defaults, apply the overrides and validate it.
 
     Parameters
     ----------
     scenario : str, os.PathLike or dict
         A ``.toml`` or ``.json`` file (relative ``arm.urdf`` paths are taken relative to it),
-        a built-in name, or a (partial) dict.
+        a built-in name, or a (partial) dict, read over the defaults of the arm its
+        ``arm.urdf`` names (the paper's arm if none).
     overrides : mapping of str to value, optional
         Dotted paths to values, e.g. ``{"controller.kind": "pid", "disturbance.torque.1": 5.0}``.
     **settings
@@ -420,7 +423,8 @@ def load_scenario(
 def run(
     scenario: _Scenario = None, *, overrides: Mapping[str, Any] | None = None, **settings: Any
 ) -> Result:
-    """Run a scenario to its end (the plant by RK4, the controller sampled with zero-order hold).
+    """Run a scenario of an arm of any joint count ``N`` to its end (the plant by RK4, the
+    controller sampled with zero-order hold).
 
     The plant step is the scenario's ``numerics.plant_step``: ``"auto"`` by default (chosen
     before the run, as by the CLI: the largest ``controller.sample_time / n`` that keeps RK4
@@ -436,9 +440,12 @@ def run(
     Parameters
     ----------
     scenario : None, str, os.PathLike or dict, default None
-        ``None`` for ``"paper-constant"``, a built-in name (:func:`scenarios`), a path to a
-        TOML/JSON scenario file, or a dict of the scenario schema (partial: merged over the
-        defaults; see :func:`default_scenario`).
+        ``None`` for ``"paper-constant"``, a built-in name (:func:`scenarios`, the excavator's
+        included), a path to a TOML/JSON scenario file, or a dict of the scenario schema
+        (partial: merged over the defaults of the arm its ``arm.urdf`` names, the paper's if
+        none; see :func:`default_scenario`). An arm without built-in defaults (a URDF file)
+        must give its ``trajectory``, ``disturbance``, ``controller`` and one
+        ``hydraulics.cylinder.<joint>`` table per joint.
     overrides : mapping of str to value, optional
         Dotted paths to values, applied after the scenario is read (the CLI's ``--set``):
         ``{"controller.kind": "pid", "truth.payload_mass": 35.0}``. Switching a tagged
@@ -450,7 +457,9 @@ def run(
     Returns
     -------
     Result
-        Time-major arrays, ``summary`` metrics and the ``outcome``. A run that diverges is not
+        Time-major arrays sized from the arm (``(T,)``, ``(T, N)``, ``(T, N + 1)`` as
+        :data:`SIGNALS` gives each signal's size symbols), ``summary`` metrics (per-joint lists
+        in the order of ``summary["joint_names"]``, the URDF's) and the ``outcome``. A run that diverges is not
         an exception: it returns its partial result with ``outcome == "diverged"``; call
         :meth:`Result.raise_for_outcome` for the strict form.
 
@@ -466,7 +475,8 @@ def run(
     """
 
 def read_mcap(path: str | os.PathLike[str], *, partial: bool = False) -> Result:
-    """Read an MCAP log written by ``diarc run --out`` or :meth:`Result.write_mcap`.
+    """Read an MCAP log written by ``diarc run --out`` or :meth:`Result.write_mcap`, of an arm
+    of any joint count: the embedded scenario decides ``N`` and the arrays' sizes.
 
     The samples come from the ``/arm/state``, ``/controller/internals`` and ``/estimator``
     channels (chunk CRCs validated), the scenario from the ``scenario`` metadata (TOML), the
@@ -493,8 +503,9 @@ def read_mcap(path: str | os.PathLike[str], *, partial: bool = False) -> Result:
     FileNotFoundError
         If ``path`` does not exist.
     DiarcError
-        If the file is not a valid diarc log (bad CRC, missing metadata), or is unfinished and
-        ``partial`` is False.
+        If the file is not a valid diarc log (bad CRC, missing metadata; a message whose arrays
+        are sized for another arm than its scenario's, naming the sample, channel, field and
+        both sizes), or is unfinished and ``partial`` is False.
     """
 
 # --- sweeps (natives of diarc.sweep) -----------------------------------------------------------
@@ -546,7 +557,8 @@ class Plant:
     Raises
     ------
     ScenarioError
-        If the scenario is invalid or its initial state does not exist.
+        If the scenario is invalid or its initial state does not exist, or is of another arm
+        than the paper's 3-joint one (``field`` ``"arm.urdf"``; use :meth:`from_model`).
     """
 
     STATE_DIM: ClassVar[int]
@@ -769,7 +781,8 @@ class Controller:
     Raises
     ------
     ScenarioError
-        If the scenario or ``kind`` is invalid.
+        If the scenario or ``kind`` is invalid, or the scenario is of another arm than the
+        paper's 3-joint one (``field`` ``"arm.urdf"``; use :meth:`from_model`).
     """
 
     def __new__(

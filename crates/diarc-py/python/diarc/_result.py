@@ -42,7 +42,8 @@ def _param_names(joints: int) -> tuple[str, ...]:
     return ("mL",) + tuple(f"Tn{i}" for i in range(1, joints + 1))
 
 
-#: The parameters of ``theta`` for the default 3-joint arm, in order.
+#: The parameters of ``theta`` for the default 3-joint arm, in order (any arm's:
+#: :attr:`Result.param_names`).
 PARAM_NAMES = _param_names(3)
 
 
@@ -51,8 +52,11 @@ class Result:
 
     Every array is time-major (row ``k`` is the k-th logged control sample), read-only and
     built once, one per signal of :data:`diarc.SIGNALS` under its name (the name of its field in
-    the MCAP log too). ``N`` is the number of joints (3 for the default arm), in the order of
-    ``joint_names`` (swing, boom, stick); ``P = N + 1`` the parameters of ``theta``; SI units.
+    the MCAP log too), sized from the run's arm: ``N`` is the number of joints (3 for the
+    paper's arm, 4 for the excavator, any of 1..6 for a URDF), in the order of
+    ``joint_names`` (the URDF's movable joints, base outwards: swing, boom, stick for the
+    paper's arm); ``P = N + 1`` the parameters of ``theta``, in the order of ``param_names``;
+    SI units.
 
     Attributes
     ----------
@@ -92,7 +96,9 @@ class Result:
     saturated, projection_active, rate_limited, non_finite_input : ndarray of bool, shape (T,)
         Health flags of each control step.
     summary : dict
-        The run's metrics, the same document as the CLI's summary JSON (``max_abs_z1``,
+        The run's metrics, the same document as the CLI's summary JSON: per-joint lists in
+        the order of its ``joint_names`` (the URDF's), per-parameter lists of ``N + 1``
+        (``max_abs_z1``,
         ``rms_z1``, ``theta_hat_final``, ``theta_within_5pct_since``, ``theorem_1a``,
         ``plant_step`` (the RK4 step, its sub-steps, and for ``"auto"`` the fastest eigenvalue,
         stability limit and margin, and the error estimate against its tolerance), ...).
@@ -289,12 +295,13 @@ class Result:
         """Draw the paper's figures and return the ``matplotlib.figure.Figure``.
 
         Row 1: tracking error ``z1`` per joint [rad]; row 2: valve input ``u`` per joint [V];
-        row 3: each estimate of ``theta = [mL, Tn1, Tn2, Tn3]`` against its truth.
+        row 3: each estimate of ``theta = [mL, Tn1, ..., TnN]`` against its truth (one column
+        per joint, one per parameter, for an arm of any joint count ``N``).
 
         Parameters
         ----------
         fig : matplotlib.figure.Figure, optional
-            Figure to draw into (a new 12 x 9 inch figure by default).
+            Figure to draw into (a new figure, 12 x 9 inches for 3 joints, wider for more).
 
         Raises
         ------
@@ -307,31 +314,31 @@ class Result:
             raise ImportError(
                 "Result.plot() needs matplotlib, an optional dependency: pip install matplotlib"
             ) from e
+        joints, params = self.joint_names, self.param_names
         if fig is None:
-            fig = plt.figure(figsize=(12, 9), layout="constrained")
-        # Nested grids (3 columns over 2 rows, then 4 columns): constrained layout collapses
-        # a flat 12-column grid whose axes span 4 and 3 columns.
+            fig = plt.figure(figsize=(3 * len(params), 9), layout="constrained")
+        # Nested grids (N columns over 2 rows, then N + 1 columns): constrained layout
+        # collapses one flat grid whose axes span different numbers of columns.
         outer = fig.add_gridspec(3, 1)
-        joints = outer[0:2].subgridspec(2, 3)
-        params = outer[2].subgridspec(1, 4)
+        joint_grid = outer[0:2].subgridspec(2, len(joints))
+        param_grid = outer[2].subgridspec(1, len(params))
         t = self.t
-        for j, joint in enumerate(self.joint_names):
-            ax = fig.add_subplot(joints[0, j])
+        for j, joint in enumerate(joints):
+            ax = fig.add_subplot(joint_grid[0, j])
             ax.plot(t, self.z1[:, j])
             ax.set_title(f"tracking error z1 [{joint}]")
             ax.set_ylabel("rad")
-            ax = fig.add_subplot(joints[1, j])
+            ax = fig.add_subplot(joint_grid[1, j])
             ax.plot(t, self.u[:, j])
             ax.set_title(f"valve input u [{joint}]")
             ax.set_ylabel("V")
-        units = ("kg", "N m", "N m", "N m")
-        for k, (param, unit) in enumerate(zip(PARAM_NAMES, units)):
-            ax = fig.add_subplot(params[0, k])
+        for k, param in enumerate(params):
+            ax = fig.add_subplot(param_grid[0, k])
             ax.plot(t, self.theta_hat[:, k], label="estimate")
             ax.plot(t, self.theta_true[:, k], "--", label="truth")
             ax.set_title(f"{param}")
             ax.set_xlabel("t [s]")
-            ax.set_ylabel(unit)
+            ax.set_ylabel("kg" if k == 0 else "N m")
             if k == 0:
                 ax.legend()
         fig.suptitle(f"{self.summary['scenario']}: {self.message}")

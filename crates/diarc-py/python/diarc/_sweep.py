@@ -89,6 +89,8 @@ def sweep(spec, client=None, jobs=None, batch_size=None, timeout=10.0):
     ``dask.distributed.Client``, or a scheduler address such as ``"tcp://host:8786"``, connected
     within ``timeout`` seconds) they go to its cluster in batches of ``batch_size`` points
     (default: about four batches per worker thread); the workers need ``diarc`` installed.
+    Sweeps run on the paper's 3-joint arm: a ``base`` scenario of another arm (the excavator's)
+    raises ``diarc.ScenarioError`` naming ``arm.urdf`` and its joint count.
     Raises ``diarc.ScenarioError`` for a bad sweep or an invalid point (before any run), and
     ``diarc.ClusterError`` for a scheduler that cannot be reached or a cluster lost mid-sweep
     (no partial frame).

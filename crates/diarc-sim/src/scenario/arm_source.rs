@@ -16,7 +16,12 @@ use crate::error::SimError;
 
 /// The sections a file must give for an arm that is not built in: they hold one value (or one
 /// table) per joint.
-pub const JOINT_SECTIONS: [&str; 3] = ["trajectory", "disturbance", "hydraulics.cylinder"];
+pub const JOINT_SECTIONS: [&str; 4] = [
+    "trajectory",
+    "disturbance",
+    "controller",
+    "hydraulics.cylinder",
+];
 
 /// The complete `excavator-constant` scenario, the defaults of the excavator's joints.
 pub(super) const EXCAVATOR_CONSTANT_TOML: &str =
@@ -106,7 +111,7 @@ pub(super) fn defaults_for(names: &[String]) -> (Table, bool) {
         (table, true)
     } else {
         let mut table = Scenario::default().to_table();
-        for section in ["trajectory", "disturbance", "controller"] {
+        for section in JOINT_SECTIONS.into_iter().filter(|s| !s.contains('.')) {
             table.remove(section);
         }
         if let Some(Value::Table(h)) = table.get_mut("hydraulics") {
