@@ -25,8 +25,9 @@ pub(crate) struct RunParts<const N: usize, const P: usize> {
 }
 
 any_n_enum! {
-    /// A run of 1 to 6 joints.
+    /// A run of 1 to 6 joints (unboxed, as `diarc_sim::AnyScenario`: one per `Result`).
     #[derive(Debug)]
+    #[allow(clippy::large_enum_variant)]
     pub(crate) enum AnyRunParts {
         J1(RunParts<1, 2>),
         J2(RunParts<2, 3>),

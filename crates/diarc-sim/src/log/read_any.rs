@@ -8,9 +8,9 @@ use super::read_record::{LoggedRun, RawLog};
 use crate::with_scenario;
 
 /// The run of a log of 1 to 6 joints (`Jn` holds a `LoggedRun<n, n + 1>`), as
-/// [`crate::AnyScenario`] holds a scenario.
+/// [`crate::AnyScenario`] holds a scenario (unboxed, as it is: one is held per log read).
 #[derive(Debug, Clone, PartialEq)]
-#[allow(missing_docs)]
+#[allow(missing_docs, clippy::large_enum_variant)]
 pub enum AnyLoggedRun {
     J1(LoggedRun<1, 2>),
     J2(LoggedRun<2, 3>),
