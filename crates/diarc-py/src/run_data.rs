@@ -1,6 +1,6 @@
 //! The native record behind a `diarc.Result` (`diarc._diarc._RunData`), of an arm of any
 //! joint count: the scenario, the samples, the outcome and the metrics, in an enum over
-//! `N = 1..6` ([`crate::any_n`]) since a pyclass cannot be generic. `Result.write_mcap` logs
+//! `N = 1..6` (`crate::any_n`) since a pyclass cannot be generic. `Result.write_mcap` logs
 //! it through the simulator's [`McapLogger`] (the samples as recorded, no re-run).
 
 use std::path::{Path, PathBuf};

@@ -1,5 +1,5 @@
 //! A log of an arm of any joint count read back: the `scenario` metadata decides `N` (as
-//! [`AnyScenario`] reads it), then the samples are read as `Sample<N, N + 1>`.
+//! [`AnyScenario`](crate::AnyScenario) reads it), then the samples are read as `Sample<N, N + 1>`.
 
 use std::collections::BTreeMap;
 

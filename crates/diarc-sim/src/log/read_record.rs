@@ -1,5 +1,5 @@
 //! The record of a run read back from its log: every sample from its three data messages, each
-//! signal of `Sample::<N, P>::SIGNALS` from its field ([`super::read_fields`]), with the log's
+//! signal of `Sample::<N, P>::SIGNALS` from its field (`log::read_fields`), with the log's
 //! metadata (the `scenario` TOML, the `outcome`). Chunk CRCs are validated. An unfinished log
 //! (a killed run) is read, with `partial`, up to its last complete record
 //! ([`complete_prefix`]). [`LoggedRun<N, P>`] reads a log of an arm of `N` joints;
