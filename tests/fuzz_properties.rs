@@ -107,3 +107,38 @@ proptest! {
         fuzz_bucket_four_bar(&bytes);
     }
 }
+
+/// The controller property's first byte turns the DIARC change detector on (bit 2) with each
+/// threshold (bit 3) and response (bits 4-5): its settings validate, and with the low
+/// threshold the fuzzed steps raise alarms, so the responses run under the property.
+#[test]
+fn the_controller_cases_cover_the_change_detector() {
+    use diarc::core::control::{Controller, ControllerKind};
+    use diarc::sim::properties::ControllerCase;
+    let mut responses = std::collections::BTreeSet::new();
+    for first in (0u8..=255).filter(|b| b & 0b11 == 0) {
+        let mut bytes = vec![first];
+        bytes.extend((0..24 * 64).map(|i: usize| (i * 37 % 251) as u8));
+        let case = ControllerCase::from_bytes(&bytes);
+        assert_eq!(case.kind, ControllerKind::Diarc);
+        let Some(d) = case.detection else {
+            assert_eq!(first & 0b100, 0, "{first}");
+            continue;
+        };
+        d.validate("change_detection").unwrap();
+        responses.insert(format!("{:?}", d.response));
+        fuzz_controller(&bytes);
+        let mut c = case.controller();
+        let alarms = case
+            .steps
+            .iter()
+            .enumerate()
+            .map(|(k, (m, r))| c.step(m, r, k as f64 * 1e-3).diagnostics.change_detections)
+            .max()
+            .unwrap_or(0);
+        if d.threshold < 1.0 {
+            assert!(alarms > 0, "byte {first}: no alarm");
+        }
+    }
+    assert_eq!(responses.len(), 3, "{responses:?}");
+}

@@ -16,6 +16,7 @@ fn pid_with_extreme_finite_input_closes_the_valves_instead_of_returning_nan() {
     let case = ControllerCase {
         kind: ControllerKind::Pid,
         steps: vec![],
+        detection: None,
     };
     let mut pid = case.controller();
     let big = JointVector::repeat(f64::MAX);
@@ -86,6 +87,7 @@ fn adaptive_laws_with_a_huge_finite_angle_hold_their_estimate_instead_of_turning
         let case = ControllerCase {
             kind,
             steps: vec![],
+            detection: None,
         };
         let mut c = case.controller();
         let first = c.step(&at_rest_measurement(), &at_rest, 0.0);

@@ -260,6 +260,11 @@ where
                 &out.diagnostics.theta_hat,
                 &theta_true,
             );
+            metrics.update_changes(
+                t,
+                out.diagnostics.change_detections,
+                out.diagnostics.change_size,
+            );
             let sample = ControlSample {
                 t,
                 q: &state.q,

@@ -65,7 +65,7 @@ pub use closed_loop::Simulation;
 use diarc_core::sizes::{Joints, ParamSize, StateSize};
 pub use divergence_cause::DivergenceCause;
 pub use error::SimError;
-pub use metrics::{Metrics, Theorem1a};
+pub use metrics::{DetectedChange, Metrics, Theorem1a};
 pub use observer::RunObserver;
 pub use outcome::{Outcome, RunResult};
 pub use pressure_bound::PressureBoundContact;

@@ -14,6 +14,20 @@ use serde::{Deserialize, Serialize};
 /// Relative band around the truth an estimate must enter and stay in (5 %).
 pub const CONVERGENCE_BAND: f64 = 0.05;
 
+/// How many detected changes the metrics list (more are counted in `change_detections`).
+pub const LISTED_CHANGES: usize = 16;
+
+/// One abrupt change found by the estimator's change detector
+/// (`controller.estimator.change_detection`).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct DetectedChange {
+    /// When the alarm was raised (s).
+    pub time: f64,
+    /// The estimated size of the payload change (kg): the least-squares mass jump that
+    /// explains the prediction error over the detector's hold-off.
+    pub size: f64,
+}
+
 /// What the error of parameter `j` is relative to: `|theta_j|` (kg or N m), or, where the truth
 /// is 0 and a relative error means nothing, the parameter's scale `D_j` (the estimator's
 /// `scale`, as the rate limit (12) normalises by it).
@@ -90,6 +104,12 @@ pub struct Metrics {
     pub real_time_factor: f64,
     /// Whether the run diverged (or was stopped by an observer).
     pub diverged: bool,
+    /// Abrupt changes the estimator's change detector raised an alarm on (0 when it is off).
+    #[serde(default)]
+    pub change_detections: u64,
+    /// The first [`LISTED_CHANGES`] of them, with their time and size.
+    #[serde(default)]
+    pub detected_changes: Vec<DetectedChange>,
 }
 
 impl Metrics {
@@ -145,6 +165,9 @@ pub(crate) struct MetricsAccumulator<const N: usize = 3, const P: usize = 4> {
     /// The parameter scale `D` the error of a zero truth is measured against (kg, N m).
     scale: SVector<f64, P>,
     inside_since: [Option<f64>; P],
+    /// Detected changes: the count, and the first [`LISTED_CHANGES`].
+    change_detections: u64,
+    changes: [DetectedChange; LISTED_CHANGES],
 }
 
 impl<const N: usize, const P: usize> MetricsAccumulator<N, P> {
@@ -166,6 +189,25 @@ impl<const N: usize, const P: usize> MetricsAccumulator<N, P> {
             theta_true: SVector::zeros(),
             scale: SVector::repeat(1.0),
             inside_since: [None; P],
+            change_detections: 0,
+            changes: [DetectedChange::default(); LISTED_CHANGES],
+        }
+    }
+
+    /// Follow the controller's change detector at time `t` (s): `detections` alarms so far
+    /// and the size (kg) of the last one, which is refined over its hold-off.
+    pub fn update_changes(&mut self, t: f64, detections: u64, size: f64) {
+        if detections > self.change_detections {
+            self.change_detections = detections;
+            if let Some(c) = self.changes.get_mut(detections as usize - 1) {
+                c.time = t;
+            }
+        }
+        if let Some(c) = (self.change_detections as usize)
+            .checked_sub(1)
+            .and_then(|k| self.changes.get_mut(k))
+        {
+            c.size = size;
         }
     }
 
@@ -269,6 +311,9 @@ impl<const N: usize, const P: usize> MetricsAccumulator<N, P> {
                 f64::INFINITY
             },
             diverged,
+            change_detections: self.change_detections,
+            detected_changes: self.changes[..(self.change_detections as usize).min(LISTED_CHANGES)]
+                .to_vec(),
         }
     }
 }

@@ -64,6 +64,11 @@ pub struct ControlDiagnostics<const N: usize = 3, const P: usize = 4> {
     pub gamma_max_eigenvalue: f64,
     /// Covariance resets so far.
     pub resets: u64,
+    /// Abrupt parameter changes detected so far (the change detector of the least squares,
+    /// `estimator.change_detection`; 0 when it is off).
+    pub change_detections: u64,
+    /// Estimated size of the last detected payload change (kg; 0 before the first).
+    pub change_size: f64,
     /// Whether any valve command hit the saturation this step.
     pub saturated: bool,
     /// Whether the parameter projection (11) acted this step.
@@ -92,6 +97,8 @@ impl<const N: usize, const P: usize> Default for ControlDiagnostics<N, P> {
             gamma_min_eigenvalue: 0.0,
             gamma_max_eigenvalue: 0.0,
             resets: 0,
+            change_detections: 0,
+            change_size: 0.0,
             saturated: false,
             projection_active: false,
             rate_limited: false,

@@ -4,6 +4,7 @@ use std::sync::OnceLock;
 
 use diarc_core::JointVector;
 use diarc_core::arm::ArmModel;
+use diarc_core::control::least_squares::{ChangeDetectionSettings, ChangeResponse};
 use diarc_core::control::{
     AnyController, ControlOutput, Controller, ControllerKind, ControllerSettings, Measurement,
     Reference,
@@ -19,16 +20,43 @@ pub struct ControllerCase {
     pub kind: ControllerKind,
     /// Measurement, reference and time (s) of each step, in order.
     pub steps: Vec<(Measurement, Reference)>,
+    /// The least squares' change detector (`None`: the default, off).
+    pub detection: Option<ChangeDetectionSettings>,
+}
+
+/// The detector the first byte's high bits ask for (bit 2 on, bit 3 the threshold, bits 4-5
+/// the response), armed from the first sample with a short hold-off so that alarms, and the
+/// responses, happen within a case's 64 steps.
+fn detection_of(byte: u8) -> Option<ChangeDetectionSettings> {
+    let bits = byte >> 2;
+    let responses = [
+        ChangeResponse::PayloadReset,
+        ChangeResponse::FullReset,
+        ChangeResponse::ForgettingBoost,
+    ];
+    (bits & 1 == 1).then(|| ChangeDetectionSettings {
+        enabled: true,
+        threshold: if bits & 2 == 0 { 1e-3 } else { 100.0 },
+        drift: 0.0,
+        warm_up: 0.0,
+        hold_off: 0.005,
+        noise_floor: 1e-3,
+        boost_duration: 0.003,
+        response: responses[usize::from(bits >> 2) % responses.len()],
+        ..ChangeDetectionSettings::default()
+    })
 }
 
 impl ControllerCase {
-    /// Decode a case: the first byte picks the kind, then each step reads 24 values (q, q',
-    /// P1, P2; qd and its three derivatives) around the paper's operating point. At most 64
-    /// steps.
+    /// Decode a case: the first byte picks the kind (and the change detector, [`detection_of`]),
+    /// then each step reads 24 values (q, q', P1, P2; qd and its three derivatives) around
+    /// the paper's operating point. At most 64 steps.
     pub fn from_bytes(bytes: &[u8]) -> Self {
         let mut src = ByteSource::new(bytes);
         let kinds = ControllerKind::ALL;
-        let kind = kinds[usize::from(src.byte()) % kinds.len()];
+        let first = src.byte();
+        let kind = kinds[usize::from(first) % kinds.len()];
+        let detection = detection_of(first);
         let q0 = [0.0, 0.35, -1.4];
         let mut steps = Vec::new();
         while !src.is_empty() && steps.len() < 64 {
@@ -49,15 +77,23 @@ impl ControllerCase {
             };
             steps.push((m, r));
         }
-        Self { kind, steps }
+        Self {
+            kind,
+            steps,
+            detection,
+        }
     }
 
-    /// The controller of this kind with the default settings, arm and hydraulics.
+    /// The controller of this kind with the default settings (and this case's change
+    /// detector), arm and hydraulics.
     pub fn controller(&self) -> AnyController {
-        let settings = ControllerSettings {
+        let mut settings = ControllerSettings {
             kind: self.kind,
             ..ControllerSettings::default()
         };
+        if let Some(d) = self.detection {
+            settings.estimator.change_detection = d;
+        }
         settings
             .build(&ArmModel::default_arm(), &HydraulicParams::default_arm())
             .expect("the default controller builds")
@@ -120,7 +156,8 @@ pub fn check_controller_steps(
 }
 
 /// The fuzz entry point: decode `bytes` ([`ControllerCase::from_bytes`]) and check the steps.
-/// The four controllers are built once and cloned for each input.
+/// The four controllers are built once and cloned for each input (built anew with a change
+/// detector).
 pub fn fuzz_controller(bytes: &[u8]) {
     static BUILT: OnceLock<Vec<AnyController>> = OnceLock::new();
     let case = ControllerCase::from_bytes(bytes);
@@ -130,16 +167,21 @@ pub fn fuzz_controller(bytes: &[u8]) {
                 ControllerCase {
                     kind,
                     steps: vec![],
+                    detection: None,
                 }
                 .controller()
             })
             .to_vec()
     });
-    let mut c = built
-        .iter()
-        .find(|c| c.kind() == case.kind)
-        .expect("every kind is built")
-        .clone();
+    let mut c = if case.detection.is_some() {
+        case.controller()
+    } else {
+        built
+            .iter()
+            .find(|c| c.kind() == case.kind)
+            .expect("every kind is built")
+            .clone()
+    };
     let h = HydraulicParams::default_arm();
     check_controller_steps(
         &mut c,

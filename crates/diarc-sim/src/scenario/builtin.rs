@@ -1,7 +1,7 @@
 //! Built-in scenarios, embedded in the binary: `paper-constant` (the default),
 //! `paper-gaussian`, and the `robust-*` family that breaks one assumption of the design model
-//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload picked up and dropped,
-//! sensor noise), all on the paper's arm; and `excavator-constant` and `excavator-gaussian`
+//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload picked up and dropped
+//! at rest and while moving, sensor noise), all on the paper's arm; and `excavator-constant` and `excavator-gaussian`
 //! on the 4-DOF excavator.
 
 use super::Scenario;
@@ -9,7 +9,7 @@ use crate::error::SimError;
 use diarc_core::sizes::{Joints, ParamSize};
 
 /// Name and TOML text of each built-in scenario.
-const BUILTINS: [(&str, &str); 11] = [
+const BUILTINS: [(&str, &str); 12] = [
     (
         "paper-constant",
         include_str!("../../scenarios/paper-constant.toml"),
@@ -41,6 +41,10 @@ const BUILTINS: [(&str, &str); 11] = [
     (
         "robust-payload-change",
         include_str!("../../scenarios/robust-payload-change.toml"),
+    ),
+    (
+        "robust-payload-moving",
+        include_str!("../../scenarios/robust-payload-moving.toml"),
     ),
     (
         "robust-sensor-noise",

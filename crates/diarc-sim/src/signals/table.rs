@@ -102,7 +102,7 @@ macro_rules! estimator {
 pub const SIGNALS: [Signal; SIGNAL_COUNT] = Sample::<3, 4>::SIGNALS;
 
 /// How many signals there are.
-pub const SIGNAL_COUNT: usize = 26;
+pub const SIGNAL_COUNT: usize = 28;
 
 impl<const N: usize, const P: usize> Sample<N, P> {
     /// Every recorded signal of an arm of `N` joints, in channel order, then field order within
@@ -186,6 +186,23 @@ impl<const N: usize, const P: usize> Sample<N, P> {
                 get: |s| s.diagnostics.resets,
                 get_mut: |s| &mut s.diagnostics.resets,
             }
+        ),
+        estimator!(
+            change_detections,
+            Scalar,
+            "-",
+            "Abrupt parameter changes detected so far",
+            Access::Count {
+                get: |s| s.diagnostics.change_detections,
+                get_mut: |s| &mut s.diagnostics.change_detections,
+            }
+        ),
+        estimator!(
+            change_size,
+            Scalar,
+            "kg",
+            "Estimated size of the last detected payload change (kg)",
+            numbers!(scalar diagnostics.change_size)
         ),
     ];
 }

@@ -108,6 +108,21 @@ pub const ACCEPTED: &[(&str, &str, &str)] = &[
     ("controller.estimator.nu", "0", "no normalisation"),
     ("controller.estimator.theta0.0", "0", "no payload expected"),
     (
+        "controller.estimator.change_detection.drift",
+        "0",
+        "no drift: alarm on any rise of the normalised residual",
+    ),
+    (
+        "controller.estimator.change_detection.warm_up",
+        "0",
+        "armed from the first sample",
+    ),
+    (
+        "controller.estimator.change_detection.boost_forgetting",
+        "0",
+        "no forgetting during a boost",
+    ),
+    (
         "controller.estimator.theta0.*",
         "-1 0",
         "any torque inside the bounds",

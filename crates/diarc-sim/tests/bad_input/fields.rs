@@ -21,6 +21,10 @@ pub fn bases() -> Vec<(&'static str, Scenario)> {
         ("default", Scenario::default()),
         ("optional sections", optional),
         (
+            "change detection",
+            text("[controller.estimator.change_detection]\nenabled = true\n"),
+        ),
+        (
             "gaussian disturbance",
             text(
                 "[disturbance]\nkind = \"gaussian\"\nmean = [30.0, 30.0, 30.0]\nsigma = [5.0, 5.0, 5.0]\nclip_sigmas = 3.0\nseed = 1\n",

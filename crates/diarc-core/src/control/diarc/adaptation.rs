@@ -101,6 +101,9 @@ pub(crate) struct AdaptationReport {
     pub gamma_min_eigenvalue: f64,
     pub gamma_max_eigenvalue: f64,
     pub resets: u64,
+    /// Change alarms so far and the size of the last change (kg).
+    pub change_detections: u64,
+    pub change_size: f64,
     pub projection_active: bool,
     pub rate_limited: bool,
     /// The update overflowed and was discarded (the estimate held).
@@ -185,6 +188,8 @@ where
                         gamma_min_eigenvalue: d.gamma_min_eigenvalue,
                         gamma_max_eigenvalue: d.gamma_max_eigenvalue,
                         resets: d.resets,
+                        change_detections: d.change_detections,
+                        change_size: d.change_size,
                         non_finite_update: true,
                         ..Default::default()
                     };
@@ -193,6 +198,8 @@ where
                     gamma_min_eigenvalue: d.gamma_min_eigenvalue,
                     gamma_max_eigenvalue: d.gamma_max_eigenvalue,
                     resets: d.resets,
+                    change_detections: d.change_detections,
+                    change_size: d.change_size,
                     projection_active: d.projection_active,
                     rate_limited: d.rate_limited,
                     non_finite_update: false,

@@ -312,6 +312,8 @@ where
                 gamma_min_eigenvalue: report.gamma_min_eigenvalue,
                 gamma_max_eigenvalue: report.gamma_max_eigenvalue,
                 resets: report.resets,
+                change_detections: report.change_detections,
+                change_size: report.change_size,
                 saturated: s2.saturated,
                 projection_active: report.projection_active,
                 rate_limited: report.rate_limited,

@@ -34,9 +34,14 @@
 //! The update allocates nothing (P x P stack Cholesky and symmetric eigenvalues) and cannot fail;
 //! health comes back as [`EstimatorDiagnostics`].
 
+mod change_detection;
+mod change_response;
 mod settings;
 
+pub use change_detection::{ChangeDetectionSettings, ChangeResponse};
 pub use settings::{LeastSquaresSettings, SCALE_SPREAD};
+
+use change_detection::ChangeDetector;
 
 use super::projection::{ParamBox, project};
 use super::rate_limit::saturate_rate;
@@ -64,6 +69,12 @@ pub struct EstimatorDiagnostics<const N: usize = 3> {
     pub frozen: bool,
     /// Prediction error `y - Psi^T theta^` before the update (N m).
     pub prediction_error: SVector<f64, N>,
+    /// Whether this sample raised a change alarm ([`change_detection`]).
+    pub change_detected: bool,
+    /// Change alarms so far.
+    pub change_detections: u64,
+    /// The estimated size of the last detected change of the payload (kg; 0 before the first).
+    pub change_size: f64,
 }
 
 /// The estimator state: `theta^`, `Gamma` and its information matrix. `Clone`, allocation-free.
@@ -79,6 +90,8 @@ pub struct LeastSquares<const N: usize = 3, const P: usize = 4> {
     gamma: SMatrix<f64, P, P>,
     eig_range: (f64, f64),
     resets: u64,
+    /// The change detector (idle unless `settings.change_detection.enabled`).
+    detector: ChangeDetector<N, P>,
 }
 
 fn symmetrise<const P: usize>(m: &SMatrix<f64, P, P>) -> SMatrix<f64, P, P> {
@@ -109,6 +122,7 @@ where
             gamma: SMatrix::identity() * rho0,
             eig_range: (rho0, rho0),
             resets: 0,
+            detector: ChangeDetector::new(&settings.change_detection),
             settings,
         })
     }
@@ -175,10 +189,10 @@ where
         zeta: &Regressor<N, P>,
         dt: f64,
     ) -> EstimatorDiagnostics<N> {
-        let s = &self.settings;
-        let psi_n = Regressor::<N, P>::from_fn(|i, j| s.scale[i] * psi[(i, j)]);
+        let scale = &self.settings.scale;
+        let psi_n = Regressor::<N, P>::from_fn(|i, j| scale[i] * psi[(i, j)]);
         let error = y - psi_n.transpose() * self.theta_n;
-        let zeta_n = Regressor::<N, P>::from_fn(|i, j| s.scale[i] * zeta[(i, j)]);
+        let zeta_n = Regressor::<N, P>::from_fn(|i, j| scale[i] * zeta[(i, j)]);
         let mut diag = EstimatorDiagnostics {
             gamma_min_eigenvalue: self.eig_range.0,
             gamma_max_eigenvalue: self.eig_range.1,
@@ -188,14 +202,20 @@ where
             rate_limited: false,
             frozen: true,
             prediction_error: error,
+            change_detected: false,
+            change_detections: 0,
+            change_size: 0.0,
         };
         if !(dt > 0.0 && dt.is_finite()) {
             return diag;
         }
+        // The forgetting factor and rate limit of this sample (raised after a detected change).
+        let (alpha, rate_limit) = self.detect_change(y, psi, &error, dt, &mut diag);
+        let s = &self.settings;
         let den = 1.0 + s.nu * (zeta_n.transpose() * self.gamma * zeta_n).trace();
-        let decay = (-s.alpha * dt).exp();
-        let c = if s.alpha > 0.0 {
-            -(-s.alpha * dt).exp_m1() / s.alpha
+        let decay = (-alpha * dt).exp();
+        let c = if alpha > 0.0 {
+            -(-alpha * dt).exp_m1() / alpha
         } else {
             dt
         };
@@ -205,7 +225,7 @@ where
         // Gain for this sample: the end-of-sample one (falls back to the current on a failed factorisation).
         let gain = gamma_next.unwrap_or(self.gamma);
         let xi = gain * zeta_n * error * (c / (dt * den));
-        let sat = saturate_rate(&xi, &SVector::repeat(1.0), s.rate_limit);
+        let sat = saturate_rate(&xi, &SVector::repeat(1.0), rate_limit);
         diag.rate_limited = sat.limited;
         if let Some(g) = gamma_next
             && !sat.limited
@@ -221,9 +241,7 @@ where
         self.rate_n = proj.rate;
         self.theta_n = self.bounds_n.clamp(&(self.theta_n + proj.rate * dt));
         if self.eig_range.0 <= s.rho1 {
-            self.information = SMatrix::identity() / s.rho0;
-            self.gamma = SMatrix::identity() * s.rho0;
-            self.eig_range = (s.rho0, s.rho0);
+            self.reset_covariance();
             self.resets += 1;
             diag.reset = true;
         }
@@ -236,6 +254,8 @@ where
     }
 }
 
+#[cfg(test)]
+mod change_detection_tests;
 #[cfg(test)]
 mod convergence_tests;
 #[cfg(test)]

@@ -1,5 +1,6 @@
 //! Settings of the least-squares estimator (37), with the defaults of docs/controller.md.
 
+use super::change_detection::ChangeDetectionSettings;
 use crate::control::projection::ParamBox;
 use crate::control::serde_matrix::vector;
 use crate::control::static_start::{EstimateStart, MAX_START_TORQUE_NOISE};
@@ -45,6 +46,10 @@ pub struct LeastSquaresSettings<const P: usize = 4> {
     /// `theta0` unexplained.
     /// Positive, at most 1e8.
     pub start_torque_noise: f64,
+    /// Detection of abrupt parameter changes and the response to them
+    /// ([`super::change_detection`]); off by default (and then not written out).
+    #[serde(skip_serializing_if = "ChangeDetectionSettings::is_default")]
+    pub change_detection: ChangeDetectionSettings,
 }
 
 impl<const P: usize> Default for LeastSquaresSettings<P> {
@@ -70,6 +75,7 @@ impl<const P: usize> Default for LeastSquaresSettings<P> {
             theta0: per_param(10.0, 0.0),
             start: EstimateStart::Theta0,
             start_torque_noise: 1.0,
+            change_detection: ChangeDetectionSettings::default(),
         }
     }
 }
@@ -126,6 +132,7 @@ impl<const P: usize> LeastSquaresSettings<P> {
             0.0,
             MAX_START_TORQUE_NOISE,
         )?;
+        self.change_detection.validate(&f("change_detection"))?;
         for i in 0..P {
             check_range(
                 &f(&format!("theta0[{i}]")),
