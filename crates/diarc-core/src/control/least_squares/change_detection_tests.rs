@@ -83,20 +83,27 @@ fn a_payload_jump_raises_one_alarm_with_its_size() {
     assert!((d.size - 20.0).abs() < 0.2, "size {} kg", d.size);
 }
 
+/// No alarm during the warm-up: a jump just before its end is raised within a few samples
+/// after it (one long before would be taken into the noise estimate instead).
 #[test]
 fn no_alarm_during_the_warm_up() {
     let s = on();
     let mut d = ChangeDetector::<3, 4>::new(&s);
     let theta = truth(20.0);
     let psi = regressor(0.0, 1.0);
-    let e = JointVector::repeat(500.0);
-    let y = psi.transpose() * theta + e;
+    let jump_at = ((s.warm_up - 0.01) / DT) as usize;
     let first = (0..)
-        .find(|&k| d.observe(&s, &e, &y, &psi, &theta, DT) || k > 10_000)
+        .find(|&k| {
+            let e = JointVector::repeat(if k < jump_at { 0.0 } else { 500.0 });
+            let y = psi.transpose() * theta + e;
+            d.observe(&s, &e, &y, &psi, &theta, DT) || k > 10_000
+        })
         .unwrap();
-    // The alarm comes on the first sample past the warm-up (the CUSUM is held at 0 before).
     let elapsed = (first + 1) as f64 * DT;
-    assert!((elapsed - s.warm_up).abs() <= DT, "alarm after {elapsed} s");
+    assert!(
+        elapsed >= s.warm_up - 1e-9 && elapsed <= s.warm_up + 5.0 * DT,
+        "alarm after {elapsed} s"
+    );
 }
 
 #[test]
@@ -125,8 +132,9 @@ fn payload_reset_frees_the_mass_and_keeps_the_torques() {
 }
 
 /// At rest (a constant regressor) the payload's gravity is collinear with the torques: without
-/// the detector least squares splits the jump over mass and torques; with the payload reset it
-/// puts it on the mass, and the torques keep their values.
+/// the detector least squares splits the jump over mass and torques (a torque runs 30 N m off,
+/// into its bound); with the payload reset it puts it on the mass, and the torques keep their
+/// values.
 #[test]
 fn at_rest_the_payload_reset_puts_the_jump_on_the_mass() {
     let run = |detect: bool| {
@@ -145,7 +153,8 @@ fn at_rest_the_payload_reset_puts_the_jump_on_the_mass() {
     let (on, off) = (run(true), run(false));
     assert!((on[0] - 40.0).abs() < 0.4, "with detection: {on}");
     assert!(on.rows(1, 3).iter().all(|t| (t - 30.0).abs() < 0.3), "{on}");
-    assert!((off[0] - 40.0).abs() > 4.0, "without detection: {off}");
+    let torque_error = off.rows(1, 3).iter().map(|t| (t - 30.0).abs()).fold(0.0, f64::max);
+    assert!(torque_error > 10.0, "without detection: {off}");
 }
 
 #[test]
