@@ -117,8 +117,11 @@ fn the_controller_cases_cover_the_change_detector() {
     use diarc::sim::properties::ControllerCase;
     let mut responses = std::collections::BTreeSet::new();
     for first in (0u8..=255).filter(|b| b & 0b11 == 0) {
+        // 24 finite values a step (tag 7: nominal plus a small i16 offset), 64 steps.
         let mut bytes = vec![first];
-        bytes.extend((0..24 * 64).map(|i: usize| (i * 37 % 251) as u8));
+        for i in 0..24 * 64usize {
+            bytes.extend([7, (i * 37 % 251) as u8, 0]);
+        }
         let case = ControllerCase::from_bytes(&bytes);
         assert_eq!(case.kind, ControllerKind::Diarc);
         let Some(d) = case.detection else {

@@ -153,7 +153,11 @@ fn at_rest_the_payload_reset_puts_the_jump_on_the_mass() {
     let (on, off) = (run(true), run(false));
     assert!((on[0] - 40.0).abs() < 0.4, "with detection: {on}");
     assert!(on.rows(1, 3).iter().all(|t| (t - 30.0).abs() < 0.3), "{on}");
-    let torque_error = off.rows(1, 3).iter().map(|t| (t - 30.0).abs()).fold(0.0, f64::max);
+    let torque_error = off
+        .rows(1, 3)
+        .iter()
+        .map(|t| (t - 30.0).abs())
+        .fold(0.0, f64::max);
     assert!(torque_error > 10.0, "without detection: {off}");
 }
 
