@@ -178,13 +178,16 @@ fn plant_derivative_does_not_allocate_for_two_three_and_four_joints() {
 
 /// Allocations of 1,000 estimator samples of an arm of `N` joints (regression filter, least
 /// squares with projection and rate limit, the static start, a sinusoid reference) on smooth
-/// synthetic signals.
-fn estimator_allocations<const N: usize, const P: usize>() -> u64
+/// synthetic signals; with `detect`, the change detector armed from the start at a threshold
+/// that raises alarms, so its responses run too.
+fn estimator_allocations<const N: usize, const P: usize>(detect: bool) -> u64
 where
     Joints<N>: ParamSize<P>,
 {
     let mut regressor = FilteredRegressor::<N, P>::new(RegressionSettings::default()).unwrap();
-    let settings = LeastSquaresSettings::<P>::default();
+    let mut settings = LeastSquaresSettings::<P>::default();
+    let d = &mut settings.change_detection;
+    (d.enabled, d.threshold, d.drift, d.warm_up, d.hold_off) = (detect, 1e-3, 0.0, 0.0, 0.01);
     let mut estimator = LeastSquares::<N, P>::new(settings).unwrap();
     let reference = Trajectory::Sinusoid(
         Sinusoid::new(
@@ -195,6 +198,7 @@ where
         )
         .unwrap(),
     );
+    let mut alarms = 0;
     let before = allocations();
     for k in 0..1000 {
         let t = k as f64 * 1e-3;
@@ -215,7 +219,8 @@ where
             reference_q_dot: r.qd_dot,
         };
         let (y, psi) = regressor.update(&inputs, 1e-3);
-        std::hint::black_box(estimator.update(&y, &psi, 1e-3));
+        let diag = std::hint::black_box(estimator.update(&y, &psi, 1e-3));
+        alarms += diag.change_detections;
         std::hint::black_box(static_estimate(
             &settings,
             &inputs.gc,
@@ -223,14 +228,18 @@ where
             &inputs.joint_torque,
         ));
     }
-    allocations() - before
+    let allocated = allocations() - before;
+    assert_eq!(alarms > 0, detect, "alarms {alarms}");
+    allocated
 }
 
 #[test]
 fn the_estimator_of_two_three_and_four_joints_does_not_allocate() {
-    assert_eq!(estimator_allocations::<2, 3>(), 0, "N = 2");
-    assert_eq!(estimator_allocations::<3, 4>(), 0, "N = 3");
-    assert_eq!(estimator_allocations::<4, 5>(), 0, "N = 4");
+    for detect in [false, true] {
+        assert_eq!(estimator_allocations::<2, 3>(detect), 0, "N = 2, {detect}");
+        assert_eq!(estimator_allocations::<3, 4>(detect), 0, "N = 3, {detect}");
+        assert_eq!(estimator_allocations::<4, 5>(detect), 0, "N = 4, {detect}");
+    }
 }
 
 #[test]
