@@ -48,7 +48,7 @@ fn detection_of(byte: u8) -> Option<ChangeDetectionSettings> {
 }
 
 impl ControllerCase {
-    /// Decode a case: the first byte picks the kind (and the change detector, [`detection_of`]),
+    /// Decode a case: the first byte picks the kind (and, by its high bits, the change detector),
     /// then each step reads 24 values (q, q', P1, P2; qd and its three derivatives) around
     /// the paper's operating point. At most 64 steps.
     pub fn from_bytes(bytes: &[u8]) -> Self {

@@ -34,7 +34,7 @@
 //! The update allocates nothing (P x P stack Cholesky and symmetric eigenvalues) and cannot fail;
 //! health comes back as [`EstimatorDiagnostics`].
 
-mod change_detection;
+pub mod change_detection;
 mod change_response;
 mod settings;
 
