@@ -93,6 +93,10 @@ class Result:
         Extreme eigenvalues of the adaptation gain / covariance (normalised units).
     resets : ndarray of uint64, shape (T,)
         Covariance resets so far.
+    change_detections : ndarray of uint64, shape (T,)
+        Abrupt parameter changes detected so far (the estimator's change detector).
+    change_size : ndarray, shape (T,) [kg]
+        Estimated size of the last detected payload change.
     saturated, projection_active, rate_limited, non_finite_input : ndarray of bool, shape (T,)
         Health flags of each control step.
     summary : dict
@@ -137,6 +141,8 @@ class Result:
     gamma_min_eigenvalue: _F
     gamma_max_eigenvalue: _F
     resets: npt.NDArray[np.uint64]
+    change_detections: npt.NDArray[np.uint64]
+    change_size: _F
     saturated: npt.NDArray[np.bool_]
     projection_active: npt.NDArray[np.bool_]
     rate_limited: npt.NDArray[np.bool_]
