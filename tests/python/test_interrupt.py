@@ -22,8 +22,16 @@ def test_ctrl_c_interrupts_a_long_run_promptly():
     start = time.monotonic()
     timer.start()
     try:
-        with pytest.raises(KeyboardInterrupt):
-            diarc.run(**settings)
+        result = diarc.run(**settings)
+    except KeyboardInterrupt:
+        pass
+    else:
+        # Say how the run ended, so that a miss can be told apart: a run that ended before the
+        # signal, or a signal lost while the run went on.
+        pytest.fail(
+            f"not interrupted: diarc.run returned after {time.monotonic() - start:.2f} s with "
+            f"{result.message!r}, {len(result.t)} samples to t = {result.t[-1]:.1f} s"
+        )
     finally:
         timer.cancel()
     elapsed = time.monotonic() - start
