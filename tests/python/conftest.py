@@ -112,8 +112,10 @@ class ErrorLog:
     def __init__(self) -> None:
         self.worst: dict[str, float] = {}
 
-    def record(self, name: str, ours: np.ndarray, theirs: np.ndarray) -> None:
-        scale = max(float(np.linalg.norm(theirs)), np.finfo(float).tiny)
+    def record(self, name: str, ours: np.ndarray, theirs: np.ndarray, floor: float = 0.0) -> None:
+        """Relative to the norm of `theirs`, or to `floor` (the quantity's natural size, in its
+        units) where that is larger: round-off against an oracle value that should be zero."""
+        scale = max(float(np.linalg.norm(theirs)), floor, np.finfo(float).tiny)
         err = float(np.linalg.norm(np.asarray(ours) - theirs)) / scale
         self.worst[name] = max(self.worst.get(name, 0.0), err)
 

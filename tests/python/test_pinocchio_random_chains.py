@@ -78,7 +78,7 @@ def assert_close(ours, theirs, error_log, name: str, scale: float = 0.0) -> None
     joint has no Coriolis term: both sides give round-off there)."""
     theirs = np.asarray(theirs, dtype=float)
     if np.any(theirs):  # a relative error of an exact zero says nothing
-        error_log.record(name, ours, theirs)
+        error_log.record(name, ours, theirs, floor=scale)
     atol = RTOL * max(float(np.linalg.norm(theirs)), scale, 1e-300)
     np.testing.assert_allclose(ours, theirs, rtol=RTOL, atol=atol, err_msg=name)
 
