@@ -1,4 +1,5 @@
-//! One control step of each controller (estimator included) and one plant derivative
+//! One control step of each controller (estimator included), of DIARC with rod friction in its
+//! design model (`diarc_friction`, on robust-friction's plant), and one plant derivative
 //! (dynamics + hydraulics), at a state reached by running the paper's scenario for 2 s.
 //! Targets: DIARC step <= 2 us, plant derivative <= 500 ns. Run: `cargo bench --bench control_step`.
 
@@ -11,9 +12,8 @@ use ::diarc::sim::integrator::rk4_step;
 use ::diarc::sim::testing::BareLoop;
 use criterion::{Criterion, criterion_group, criterion_main};
 
-/// Run `kind` on the default plant for 2 s; return the controller, state and reference there.
-fn warmed_up(kind: ControllerKind) -> (AnyController, Plant, PlantVector, Reference, f64) {
-    let mut lp = BareLoop::new(kind);
+/// Run the loop `lp` for 2 s; return the controller, state and reference there.
+fn warmed_up(mut lp: BareLoop) -> (AnyController, Plant, PlantVector, Reference, f64) {
     for _ in 0..2000 {
         lp.step();
     }
@@ -29,8 +29,10 @@ fn warmed_up(kind: ControllerKind) -> (AnyController, Plant, PlantVector, Refere
 
 fn control_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("control_step");
-    for kind in ControllerKind::ALL {
-        let (mut ctrl, _, x, r, t) = warmed_up(kind);
+    let laws = ControllerKind::ALL.map(|kind| (kind.name(), BareLoop::new(kind)));
+    let friction = [("diarc_friction", BareLoop::with_rod_friction())];
+    for (name, lp) in laws.into_iter().chain(friction) {
+        let (mut ctrl, _, x, r, t) = warmed_up(lp);
         let s = PlantState::from_vector(&x);
         let m = Measurement {
             q: s.q,
@@ -40,13 +42,13 @@ fn control_step(c: &mut Criterion) {
         };
         // The same controller steps again and again on one measurement: its estimator and
         // filters keep updating, as on a machine holding still.
-        g.bench_function(kind.name(), |b| {
+        g.bench_function(name, |b| {
             b.iter(|| ctrl.step(black_box(&m), black_box(&r), t))
         });
     }
     g.finish();
 
-    let (_, plant, x, _, _) = warmed_up(ControllerKind::Diarc);
+    let (_, plant, x, _, _) = warmed_up(BareLoop::new(ControllerKind::Diarc));
     let u = JointVector::new(0.3, -0.2, 0.1);
     let dist = JointVector::repeat(30.0);
     c.bench_function("plant/derivative", |b| {

@@ -2,6 +2,7 @@
 //! minimised input as found (`fuzz/regressions/`) and the same failure written out by hand.
 
 use diarc::core::JointVector;
+use diarc::core::control::friction::FrictionModel;
 use diarc::core::control::{Controller, ControllerKind, Measurement, Reference};
 use diarc::sim::properties::{ControllerCase, fuzz_controller, fuzz_scenario_bytes};
 
@@ -17,6 +18,7 @@ fn pid_with_extreme_finite_input_closes_the_valves_instead_of_returning_nan() {
         kind: ControllerKind::Pid,
         steps: vec![],
         detection: None,
+        friction: FrictionModel::None,
     };
     let mut pid = case.controller();
     let big = JointVector::repeat(f64::MAX);
@@ -83,11 +85,16 @@ fn adaptive_laws_with_a_huge_finite_angle_hold_their_estimate_instead_of_turning
         p_rod: JointVector::repeat(3e6),
     };
     let at_rest = Reference::at_rest(JointVector::new(0.0, 0.35, -1.4));
-    for kind in [ControllerKind::Diarc, ControllerKind::DirectArc] {
+    for (kind, friction) in [
+        (ControllerKind::Diarc, FrictionModel::None),
+        (ControllerKind::DirectArc, FrictionModel::None),
+        (ControllerKind::Diarc, FrictionModel::ViscousCoulomb),
+    ] {
         let case = ControllerCase {
             kind,
             steps: vec![],
             detection: None,
+            friction,
         };
         let mut c = case.controller();
         let first = c.step(&at_rest_measurement(), &at_rest, 0.0);

@@ -6,6 +6,7 @@
 use std::hint::black_box;
 
 use ::diarc::core::arm::ArmModel;
+use ::diarc::core::control::friction::FrictionModel;
 use ::diarc::core::control::static_start::static_estimate;
 use ::diarc::core::control::{
     Controller, ControllerKind, ControllerSettings, FilteredRegressor, LeastSquares,
@@ -28,8 +29,8 @@ static GLOBAL: Counting = Counting;
 
 /// Run the closed loop for `steps` control periods after `warm_up` and return the
 /// allocations counted meanwhile.
-fn closed_loop_allocations(kind: ControllerKind, warm_up: usize, steps: usize) -> u64 {
-    let mut lp = BareLoop::new(kind);
+fn closed_loop_allocations(mut lp: BareLoop, warm_up: usize, steps: usize) -> u64 {
+    let kind = lp.controller.kind();
     for _ in 0..warm_up {
         lp.step();
     }
@@ -48,9 +49,16 @@ fn closed_loop_allocations(kind: ControllerKind, warm_up: usize, steps: usize) -
 #[test]
 fn control_step_and_plant_derivative_do_not_allocate() {
     for kind in ControllerKind::ALL {
-        let n = closed_loop_allocations(kind, 100, 10_000);
+        let n = closed_loop_allocations(BareLoop::new(kind), 100, 10_000);
         assert_eq!(n, 0, "{kind:?}: {n} allocations over 10,000 steps");
     }
+    // DIARC with rod friction in its model: a boxed law (boxed once, when built), whose
+    // steps allocate nothing either.
+    let n = closed_loop_allocations(BareLoop::with_rod_friction(), 100, 10_000);
+    assert_eq!(
+        n, 0,
+        "DIARC with rod friction: {n} allocations over 10,000 steps"
+    );
 }
 
 /// Every controller kind of an `N`-joint arm, stepped `steps` times (after 100 warm-up steps)
@@ -61,16 +69,25 @@ fn controller_step_allocations<const N: usize, const P: usize>(
     hydraulics: &HydraulicParams<N>,
     q: SVector<f64, N>,
     steps: usize,
-) -> Vec<(ControllerKind, u64)>
+) -> Vec<(ControllerKind, FrictionModel, u64)>
 where
     Joints<N>: ParamSize<P>,
 {
     let mut counts = Vec::new();
-    for kind in ControllerKind::ALL {
-        let settings = ControllerSettings::<N, P> {
+    // Every kind, then DIARC with each rod friction model (its boxed law at `A = 2N+1`, `3N+1`).
+    let laws = ControllerKind::ALL
+        .map(|kind| (kind, FrictionModel::None))
+        .into_iter()
+        .chain(
+            [FrictionModel::Viscous, FrictionModel::ViscousCoulomb]
+                .map(|f| (ControllerKind::Diarc, f)),
+        );
+    for (kind, friction) in laws {
+        let mut settings = ControllerSettings::<N, P> {
             kind,
             ..ControllerSettings::for_joints()
         };
+        settings.friction.model = friction;
         let mut ctrl = settings.build(arm, hydraulics).unwrap();
         let sample = |k: usize| {
             let s = (k as f64 * 1e-3).sin();
@@ -93,8 +110,11 @@ where
             let out = ctrl.step(&m, &r, k as f64 * 1e-3);
             finite &= out.command.iter().all(|u| u.is_finite());
         }
-        counts.push((kind, allocations() - before));
-        assert!(finite, "N = {N}, {kind:?}: a non-finite command");
+        counts.push((kind, friction, allocations() - before));
+        assert!(
+            finite,
+            "N = {N}, {kind:?}, {friction:?}: a non-finite command"
+        );
     }
     counts
 }
@@ -119,10 +139,10 @@ fn control_step_does_not_allocate_for_two_three_and_four_joints() {
         2_000,
     );
     for (n, counts) in [(2, two), (3, three), (4, four)] {
-        for (kind, count) in counts {
+        for (kind, friction, count) in counts {
             assert_eq!(
                 count, 0,
-                "N = {n}, {kind:?}: {count} allocations over 2,000 steps"
+                "N = {n}, {kind:?}, friction {friction:?}: {count} allocations over 2,000 steps"
             );
         }
     }
@@ -215,6 +235,8 @@ where
             gc: gl * 10.0,
             gl,
             joint_torque: gl * 25.0 + r.qd_ddot,
+            // No rod friction rows here: the moment arms are not used.
+            moment_arm: SVector::zeros(),
             q_dot: r.qd_dot,
             reference_q_dot: r.qd_dot,
         };

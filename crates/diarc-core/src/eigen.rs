@@ -4,8 +4,9 @@
 
 use nalgebra::{Complex, SMatrix};
 
-/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` in `1..=7` (every joint count `1..=6`
-/// and every parameter count `2..=7` the size bounds allow).
+/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` one of the sizes the size
+/// bounds allow: `1..=7` (every joint count `1..=6` and parameter count `2..=7`) and the
+/// estimates with rod friction, `2 N + 1` and `3 N + 1` (9, 10, 11, 13, 16, 19).
 ///
 /// nalgebra's symmetric eigenvalues need `Const<P>: DimSub<U1>`, which holds for every literal
 /// size but not for a generic `P`; the matrix is therefore handed to the solver at its literal
@@ -18,11 +19,11 @@ pub fn eigen_range<const P: usize>(m: &SMatrix<f64, P, P>) -> (f64, f64) {
                     let ev = SMatrix::<f64, $p, $p>::from_fn(|i, j| m[(i, j)]).symmetric_eigenvalues();
                     (ev.min(), ev.max())
                 })*
-                _ => unreachable!("P = {P}: the size bounds allow 1..=7"),
+                _ => unreachable!("P = {P}: not a size the size bounds allow"),
             }
         };
     }
-    at_literal_size!(1 2 3 4 5 6 7)
+    at_literal_size!(1 2 3 4 5 6 7 9 10 11 13 16 19)
 }
 
 /// Every eigenvalue of a general D x D matrix, `D` the size of a matrix this crate builds:

@@ -17,13 +17,21 @@ pub struct Joints<const N: usize>;
 pub trait StateSize<const S: usize> {}
 
 /// `P` is the parameter count `N + 1` of an arm of `N` joints: `theta = [mL, Tn_1..Tn_N]`.
-pub trait ParamSize<const P: usize> {}
+pub trait ParamSize<const P: usize>: EstimateSize<P> {}
+
+/// `A` is a length of the estimator's vector for an arm of `N` joints: `theta` itself
+/// (`N + 1`), or `theta` followed by one rod friction coefficient per joint (`2 N + 1`,
+/// viscous) or two (`3 N + 1`, viscous then Coulomb; [`crate::control::friction`]).
+pub trait EstimateSize<const A: usize> {}
 
 macro_rules! joint_sizes {
-    ($($n:literal => $s:literal, $p:literal;)*) => {
+    ($($n:literal => $s:literal, $p:literal, $v:literal, $c:literal;)*) => {
         $(
             impl StateSize<$s> for Joints<$n> {}
             impl ParamSize<$p> for Joints<$n> {}
+            impl EstimateSize<$p> for Joints<$n> {}
+            impl EstimateSize<$v> for Joints<$n> {}
+            impl EstimateSize<$c> for Joints<$n> {}
         )*
         /// The joint counts with sizes defined, `1..=MAX_JOINTS`.
         pub const SIZED_JOINT_COUNTS: &[usize] = &[$($n),*];
@@ -31,12 +39,12 @@ macro_rules! joint_sizes {
 }
 
 joint_sizes! {
-    1 => 5, 2;
-    2 => 10, 3;
-    3 => 15, 4;
-    4 => 20, 5;
-    5 => 25, 6;
-    6 => 30, 7;
+    1 => 5, 2, 3, 4;
+    2 => 10, 3, 5, 7;
+    3 => 15, 4, 7, 10;
+    4 => 20, 5, 9, 13;
+    5 => 25, 6, 11, 16;
+    6 => 30, 7, 13, 19;
 }
 
 /// The plant state length `5 N` (for run-time checks and messages).
@@ -48,6 +56,15 @@ pub const fn state_size(joints: usize) -> usize {
 pub const fn param_size(joints: usize) -> usize {
     joints + 1
 }
+
+/// The number of rod friction coefficients per joint in an estimate of `len` entries for an
+/// arm of `joints` joints: 0 (`theta` alone), 1 (viscous) or 2 (viscous and Coulomb).
+pub const fn friction_terms(joints: usize, len: usize) -> usize {
+    (len - 1 - joints) / joints
+}
+
+/// The largest estimate length: `3 MAX_JOINTS + 1`.
+pub const MAX_ESTIMATE_LEN: usize = 3 * MAX_JOINTS + 1;
 
 const _: () = assert!(SIZED_JOINT_COUNTS.len() == MAX_JOINTS);
 
@@ -80,5 +97,22 @@ mod tests {
         for (i, n) in SIZED_JOINT_COUNTS.iter().enumerate() {
             assert_eq!(*n, i + 1);
         }
+    }
+
+    fn estimate_len<const N: usize, const A: usize>() -> usize
+    where
+        Joints<N>: EstimateSize<A>,
+    {
+        A
+    }
+
+    #[test]
+    fn friction_terms_count_the_coefficients_per_joint() {
+        assert_eq!(friction_terms(3, estimate_len::<3, 4>()), 0);
+        assert_eq!(friction_terms(3, estimate_len::<3, 7>()), 1);
+        assert_eq!(friction_terms(3, estimate_len::<3, 10>()), 2);
+        assert_eq!(friction_terms(1, estimate_len::<1, 4>()), 2);
+        assert_eq!(friction_terms(6, estimate_len::<6, 19>()), 2);
+        assert_eq!(MAX_ESTIMATE_LEN, 19);
     }
 }

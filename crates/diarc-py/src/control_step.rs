@@ -85,6 +85,11 @@ control_step_methods! {
         theta_hat => output.diagnostics.theta_hat;
         /// Its rate, shape (N + 1,) [kg/s, N m/s].
         theta_hat_rate => output.diagnostics.theta_hat_rate;
+        /// Estimated viscous rod friction per cylinder, shape (N,) [N s/m] (zeros without
+        /// friction in the design model).
+        viscous_hat => output.diagnostics.viscous_hat;
+        /// Estimated Coulomb rod friction per cylinder, shape (N,) [N] (zeros likewise).
+        coulomb_hat => output.diagnostics.coulomb_hat;
     }
     rest {
         /// The time of the step [s].
@@ -158,7 +163,7 @@ control_step_methods! {
 }
 
 /// The attribute names of a `ControlStep` (in `to_dict` order).
-const FIELDS: [&str; 20] = [
+const FIELDS: [&str; 22] = [
     "t",
     "qd",
     "command",
@@ -172,6 +177,8 @@ const FIELDS: [&str; 20] = [
     "qld_robust",
     "theta_hat",
     "theta_hat_rate",
+    "viscous_hat",
+    "coulomb_hat",
     "gamma_min_eigenvalue",
     "gamma_max_eigenvalue",
     "resets",

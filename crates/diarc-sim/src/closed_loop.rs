@@ -24,6 +24,7 @@ use crate::disturbance::DisturbanceSource;
 use crate::divergence::clamp_and_check;
 use crate::divergence_cause::DivergenceCause;
 use crate::error::SimError;
+use crate::friction_metrics::FrictionEstimates;
 use crate::integrator::rk4_step;
 use crate::metrics::MetricsAccumulator;
 use crate::noise::NoisySensor;
@@ -224,6 +225,8 @@ where
         let mut x: SVector<f64, S> = self.initial.to_vector();
         let mut plant_steps = 0u64;
         let mut outcome = Outcome::Completed;
+        // The rod friction estimates of the last control step (N s/m, N).
+        let mut last_friction = (SVector::<f64, N>::zeros(), SVector::<f64, N>::zeros());
         let mut t_reached = 0.0;
 
         observer.on_start(s);
@@ -241,6 +244,7 @@ where
             let reference = s.trajectory.reference(t);
             let measurement = sensor.measure(&state);
             let out = controller.step(&measurement, &reference, t);
+            last_friction = (out.diagnostics.viscous_hat, out.diagnostics.coulomb_hat);
             let u = out.command;
             let d = disturbance.sample(t);
             let tn = s.disturbance.nominal_at(t);
@@ -375,6 +379,14 @@ where
         );
         for analysis in &analyses {
             analysis.finish(&mut metrics);
+        }
+        if s.controller.kind.has_friction_model() {
+            metrics.friction = FrictionEstimates::at_end(
+                &s.controller.friction,
+                &s.plant_options,
+                &last_friction.0,
+                &last_friction.1,
+            );
         }
         observer.on_finish(&outcome, &metrics);
         RunResult {

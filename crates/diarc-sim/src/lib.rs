@@ -38,6 +38,7 @@ pub mod disturbance;
 pub mod divergence;
 pub mod divergence_cause;
 pub mod error;
+pub mod friction_metrics;
 pub mod integrator;
 pub mod log;
 pub mod metrics;
@@ -50,6 +51,7 @@ pub mod pressure_bound;
 #[cfg(any(test, feature = "testing"))]
 pub mod properties;
 pub mod record;
+pub mod relative_error;
 pub mod saturation;
 pub mod scenario;
 pub mod signals;

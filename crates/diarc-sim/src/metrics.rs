@@ -11,6 +11,8 @@ pub use crate::theorem_report::Theorem1a;
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
+use crate::friction_metrics::FrictionEstimates;
+
 /// Relative band around the truth an estimate must enter and stay in (5 %).
 pub const CONVERGENCE_BAND: f64 = 0.05;
 
@@ -28,16 +30,7 @@ pub struct DetectedChange {
     pub size: f64,
 }
 
-/// What the error of parameter `j` is relative to: `|theta_j|` (kg or N m), or, where the truth
-/// is 0 and a relative error means nothing, the parameter's scale `D_j` (the estimator's
-/// `scale`, as the rate limit (12) normalises by it).
-pub fn error_divisor(theta_true: f64, scale: f64) -> f64 {
-    if theta_true == 0.0 {
-        scale
-    } else {
-        theta_true.abs()
-    }
-}
+pub use crate::relative_error::error_divisor;
 
 /// The metrics of one run (serialised as the CLI's summary JSON). Units: rad, V, kg, N m, s.
 /// The truth `theta` is the one in force at each sample: the payload after its changes, the
@@ -110,6 +103,10 @@ pub struct Metrics {
     /// The first [`LISTED_CHANGES`] of them, with their time and size.
     #[serde(default)]
     pub detected_changes: Vec<DetectedChange>,
+    /// The rod friction estimates at the end, when the controller's design model has rod
+    /// friction (`controller.friction`); absent otherwise.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub friction: Option<FrictionEstimates>,
 }
 
 impl Metrics {
@@ -314,6 +311,8 @@ impl<const N: usize, const P: usize> MetricsAccumulator<N, P> {
             change_detections: self.change_detections,
             detected_changes: self.changes[..(self.change_detections as usize).min(LISTED_CHANGES)]
                 .to_vec(),
+            // Filled in by the simulator, which knows the controller's friction model.
+            friction: None,
         }
     }
 }

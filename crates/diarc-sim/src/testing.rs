@@ -107,11 +107,25 @@ pub struct BareLoop {
 impl BareLoop {
     /// Start at the static equilibrium at `qd(0)`.
     pub fn new(kind: diarc_core::control::ControllerKind) -> Self {
-        let plant = Plant::default_arm();
         let settings = diarc_core::control::ControllerSettings {
             kind,
             ..Default::default()
         };
+        Self::with(Plant::default_arm(), settings)
+    }
+
+    /// DIARC with rod friction (viscous and Coulomb) in its design model, on the plant with
+    /// `robust-friction`'s rod friction: 2000 N s/m and 200 N, smoothed over 1 mm/s.
+    pub fn with_rod_friction() -> Self {
+        let mut plant = Plant::default_arm();
+        plant.options.viscous_friction = 2000.0;
+        plant.options.coulomb_friction = 200.0;
+        let mut settings = diarc_core::control::ControllerSettings::default();
+        settings.friction.model = diarc_core::control::friction::FrictionModel::ViscousCoulomb;
+        Self::with(plant, settings)
+    }
+
+    fn with(plant: Plant, settings: diarc_core::control::ControllerSettings) -> Self {
         let controller = settings
             .build(&plant.arm, &plant.hydraulics)
             .expect("default settings build");

@@ -58,6 +58,11 @@ pub struct ControlDiagnostics<const N: usize = 3, const P: usize = 4> {
     pub theta_hat: SVector<f64, P>,
     /// Its rate `theta^'` (kg/s, N m/s).
     pub theta_hat_rate: SVector<f64, P>,
+    /// Estimated viscous rod friction `b^_i` per cylinder (N s/m; 0 when the design model has
+    /// none, `controller.friction`).
+    pub viscous_hat: SVector<f64, N>,
+    /// Estimated Coulomb rod friction `Fc^_i` per cylinder (N; 0 when the model has none).
+    pub coulomb_hat: SVector<f64, N>,
     /// Smallest eigenvalue of the adaptation gain / covariance (normalised units).
     pub gamma_min_eigenvalue: f64,
     /// Largest eigenvalue of the adaptation gain / covariance (normalised units).
@@ -94,6 +99,8 @@ impl<const N: usize, const P: usize> Default for ControlDiagnostics<N, P> {
             command_unsaturated: zero,
             theta_hat: SVector::zeros(),
             theta_hat_rate: SVector::zeros(),
+            viscous_hat: zero,
+            coulomb_hat: zero,
             gamma_min_eigenvalue: 0.0,
             gamma_max_eigenvalue: 0.0,
             resets: 0,

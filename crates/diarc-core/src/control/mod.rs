@@ -15,6 +15,7 @@
 //! data (projection active, rate limited, frozen, resets).
 
 pub mod diarc;
+pub mod friction;
 pub mod instrument;
 pub mod interface;
 pub mod least_squares;

@@ -100,17 +100,20 @@ fn outward<const P: usize>(bounds: &ParamBox<P>, theta: &SVector<f64, P>, i: usi
 /// tangential rate, and an outward component left by rounding (at most 1e-12 relative) is removed,
 /// so `n^T Proj(xi) <= 0` holds exactly on every face at a bound.
 ///
-/// `P` is at most 7 (`N <= MAX_JOINTS`), so the face sets fit a `u8` bit mask.
+/// `P` is at most 19 (`3 N + 1` with rod friction, `N <= MAX_JOINTS`), so the face sets fit a
+/// `u32` bit mask. The search visits the subsets of the `k` faces at a bound only (`2^k`
+/// candidate sets at most, each a P x P stack Cholesky solve; smallest first, so it usually
+/// stops at the first sizes).
 pub fn project<const P: usize>(
     bounds: &ParamBox<P>,
     theta_hat: &SVector<f64, P>,
     xi: &SVector<f64, P>,
     gamma: &SMatrix<f64, P, P>,
 ) -> ProjectedRate<P> {
-    const { assert!(P < 8, "the face sets are u8 bit masks") };
+    const { assert!(P < 32, "the face sets are u32 bit masks") };
     let sign = SVector::from_fn(|i, _| outward(bounds, theta_hat, i));
     // Faces at a bound; none of them pointed outward -> the rate is admissible as it is.
-    let at_bound: u8 = (0..P)
+    let at_bound: u32 = (0..P)
         .filter(|&i| sign[i] != 0.0)
         .fold(0, |m, i| m | (1 << i));
     if (0..P).all(|i| sign[i] * xi[i] <= 0.0) {
@@ -120,11 +123,18 @@ pub fn project<const P: usize>(
         };
     }
     let tol = 1e-12 * xi.amax();
-    let mut best: Option<(u8, SVector<f64, P>)> = None;
-    // Subsets of the faces at a bound, in order of size (the empty set is excluded above).
+    let mut best: Option<(u32, SVector<f64, P>)> = None;
+    // Subsets of the faces at a bound, in order of size (the empty set is excluded above),
+    // each size's in increasing order of their mask (`(set - at_bound) & at_bound` walks the
+    // subsets of `at_bound` upwards, back to 0 after the last).
     'search: for size in 1..=at_bound.count_ones() {
-        for set in 1u8..=at_bound {
-            if set & !at_bound != 0 || set.count_ones() != size {
+        let mut set = 0u32;
+        loop {
+            set = set.wrapping_sub(at_bound) & at_bound;
+            if set == 0 {
+                break;
+            }
+            if set.count_ones() != size {
                 continue;
             }
             let (rate, multipliers) = solve_active_set(set, &sign, xi, gamma);
@@ -156,7 +166,7 @@ pub fn project<const P: usize>(
 /// The reduced system is embedded in a P x P SPD matrix (identity rows off the set), so it is
 /// solved by a stack Cholesky factorisation.
 fn solve_active_set<const P: usize>(
-    set: u8,
+    set: u32,
     sign: &SVector<f64, P>,
     xi: &SVector<f64, P>,
     gamma: &SMatrix<f64, P, P>,

@@ -2,6 +2,9 @@
 //! `y = Psi^T theta`, with `Hf = 1/(tau s + 1)`,
 //! `y = Omega1 + OmegaCm + OmegaGm - OmegaT + Hf[B q']`, `Psi^T = [-(Omega2 + OmegaCp + OmegaGp), Hf[1] I_N]`,
 //! for `N` joints and `P = N + 1` parameters `theta = [mL, Tn_1..Tn_N]` (`Psi` is P x N).
+//! With rod friction in the model ([`super::friction`], [`FilteredRegressor::with_friction`])
+//! `P` is `2 N + 1` or `3 N + 1` and `Psi` gains the rows `-Hf[J_i xL'_i]` (viscous `b_i`) and
+//! `-Hf[J_i tanh(xL'_i / v_s)]` (Coulomb `Fc_i`) in column `i`, `xL'_i = J_i q'_i` (m/s).
 //!
 //! `Omega1 = Hf[Mc q'']` is formed from `q'` only (35): `tau Omega11' = -Omega11 - Mc q'/tau - Mc' q'`,
 //! `Omega1 = Omega11 + Mc q'/tau`; `Omega2 = Hf[ML q'']` likewise. Because every filter is the same
@@ -25,15 +28,17 @@
 //! before it, so `Hf[1] = 1 - e^{-t/tau}` and `y = Psi^T theta` holds from the first sample on
 //! up to the transient of `q'(0)`).
 
+use super::friction::FrictionRows;
 use super::instrument::Instrument;
 use super::serde_matrix::matrix;
 use crate::error::{ModelError, check_finite, check_positive};
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints, friction_terms};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
 /// The regressor `Psi` (P x N, `P = N + 1` rows for `theta = [mL, Tn_1..Tn_N]`, one column per
-/// joint): `y = Psi^T theta` (N m). Row 0 in N m/kg, the torque rows dimensionless.
+/// joint): `y = Psi^T theta` (N m). Row 0 in N m/kg, the torque rows dimensionless; the rod
+/// friction rows, if any, in m^2/s (N m per N s/m, viscous) and m (N m per N, Coulomb).
 pub type Regressor<const N: usize = 3, const P: usize = 4> = SMatrix<f64, P, N>;
 
 /// How the sampled filter inputs are interpolated between samples (see the module docs).
@@ -111,6 +116,8 @@ pub struct RegressionInputs<const N: usize = 3> {
     pub gl: SVector<f64, N>,
     /// Actuator torque `J^T PL` (N m).
     pub joint_torque: SVector<f64, N>,
+    /// The cylinders' moment arms `J = dxL/dq` (m/rad): the rod friction rows' (else unused).
+    pub moment_arm: SVector<f64, N>,
     /// Joint velocities `q'` (rad/s).
     pub q_dot: SVector<f64, N>,
     /// The reference velocity `qd'` (rad/s): the instrument's ([`Instrument::Reference`]).
@@ -134,11 +141,13 @@ pub struct FilteredRegressor<const N: usize = 3, const P: usize = 4> {
     previous: Option<[SVector<f64, N>; 3]>,
     /// The instrument `Zeta` at the last sample (`Psi` without an instrument).
     zeta: Regressor<N, P>,
+    /// The rod friction rows' filters and stick-band gate (idle when `P = N + 1`).
+    friction: FrictionRows<N>,
 }
 
 impl<const N: usize, const P: usize> FilteredRegressor<N, P>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<P>,
 {
     /// Whether every filter state is finite.
     pub fn is_finite(&self) -> bool {
@@ -148,15 +157,25 @@ where
             && finite(&self.x_zeta)
             && self.x_one.is_finite()
             && self.previous.is_none_or(|p| p.iter().all(finite))
+            && self.friction.is_finite()
     }
 
     /// A regressor with zero filter states; fails on invalid settings.
     pub fn new(settings: RegressionSettings<N>) -> Result<Self, ModelError> {
         settings.validate()?;
-        Ok(Self::at_zero(settings))
+        Ok(Self::at_zero(settings, FrictionRows::new(1e-3, 0.0)))
     }
 
-    fn at_zero(settings: RegressionSettings<N>) -> Self {
+    /// The same regressor with the rod friction rows' smoothing velocity `v_s` and stick band
+    /// (m/s; [`super::friction::FrictionSettings`] checks them). Only used when `P > N + 1`.
+    pub fn with_friction(self, smoothing_velocity: f64, stick_band: f64) -> Self {
+        Self::at_zero(
+            self.settings,
+            FrictionRows::new(smoothing_velocity, stick_band),
+        )
+    }
+
+    fn at_zero(settings: RegressionSettings<N>, friction: FrictionRows<N>) -> Self {
         Self {
             settings,
             x_y: SVector::zeros(),
@@ -165,6 +184,7 @@ where
             x_one: 0.0,
             previous: None,
             zeta: Regressor::zeros(),
+            friction: friction.restarted(),
         }
     }
 
@@ -175,7 +195,7 @@ where
 
     /// Forget the filter history (the next sample starts the filters from zero).
     pub fn reset(&mut self) {
-        *self = Self::at_zero(self.settings);
+        *self = Self::at_zero(self.settings, self.friction);
     }
 
     /// Take the sample `inputs` at `dt` (s) after the previous one and return `(y, Psi)` at this
@@ -205,6 +225,12 @@ where
             }
             Instrument::None => (feed_psi, u_psi),
         };
+        let has_friction = friction_terms(N, P) > 0;
+        let u_friction = if has_friction {
+            self.friction.inputs(inputs)
+        } else {
+            [SVector::zeros(); 2]
+        };
         if let Some([prev_y, prev_psi, prev_zeta]) = self.previous
             && dt > 0.0
             && dt.is_finite()
@@ -224,8 +250,15 @@ where
                 self.x_zeta = self.x_zeta * e + prev_zeta * b0 + u_zeta * b1;
             }
             self.x_one = self.x_one * e + (b0 + b1);
+            if has_friction {
+                self.friction.advance(e, (b0, b1), &u_friction);
+            }
         }
         self.previous = Some([u_y, u_psi, u_zeta]);
+        if has_friction {
+            self.friction
+                .take(u_friction, inputs, dt, self.settings.time_constant);
+        }
         let y = self.x_y + feed_y;
         let psi = self.regressor(&-(self.x_psi + feed_psi));
         // Without an instrument its filter would repeat Psi's: it is not run, Zeta is Psi.
@@ -233,16 +266,20 @@ where
             Instrument::Reference => self.regressor(&-(self.x_zeta + feed_zeta)),
             Instrument::None => psi,
         };
+        if has_friction {
+            self.friction.gate(&mut self.zeta);
+        }
         (y, psi)
     }
 
-    /// The regressor with payload row `row0` and torque rows `Hf[1] I`.
+    /// The regressor with payload row `row0`, torque rows `Hf[1] I` and the rod friction rows.
     fn regressor(&self, row0: &SVector<f64, N>) -> Regressor<N, P> {
         let mut psi = Regressor::<N, P>::zeros();
         psi.row_mut(0).copy_from(&row0.transpose());
         for i in 0..N {
             psi[(i + 1, i)] = self.x_one;
         }
+        self.friction.fill_rows(&mut psi);
         psi
     }
 

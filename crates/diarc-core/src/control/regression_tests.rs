@@ -1,4 +1,5 @@
 use super::*;
+use crate::sizes::ParamSize;
 use crate::{JointMatrix, JointVector, ParamVector};
 
 /// A smooth symmetric positive definite matrix function of time and its derivative.
@@ -54,6 +55,8 @@ fn zero_inputs() -> RegressionInputs {
         gc: JointVector::zeros(),
         gl: JointVector::zeros(),
         joint_torque: JointVector::zeros(),
+        // No rod friction rows here: the moment arms are not used.
+        moment_arm: SVector::zeros(),
         q_dot: JointVector::zeros(),
         reference_q_dot: JointVector::zeros(),
     }
@@ -67,7 +70,7 @@ fn omega1_error(hold: FilterHold, dt: f64) -> (f64, f64) {
         ..RegressionSettings::default()
     };
     let tau = settings.time_constant;
-    let mut reg = FilteredRegressor::new(settings).unwrap();
+    let mut reg = FilteredRegressor::<3, 4>::new(settings).unwrap();
     let fine = 1e-6;
     let ratio = (dt / fine).round() as usize;
     let mut reference = JointVector::zeros();
@@ -149,6 +152,8 @@ fn model_inputs(t: f64, theta: &ParamVector, b: &JointMatrix) -> RegressionInput
         gc,
         gl,
         joint_torque,
+        // No rod friction rows here: the moment arms are not used.
+        moment_arm: SVector::zeros(),
         q_dot,
         reference_q_dot: q_dot,
     }
@@ -162,7 +167,7 @@ fn regression_residual_vanishes_after_the_filter_transient_for_design_model_data
         viscous_friction: b,
         ..RegressionSettings::default()
     };
-    let mut reg = FilteredRegressor::new(settings).unwrap();
+    let mut reg = FilteredRegressor::<3, 4>::new(settings).unwrap();
     let dt = 1e-3;
     let (mut early, mut late, mut scale) = (0.0f64, 0.0f64, 0.0f64);
     for k in 0..3000 {
@@ -191,7 +196,7 @@ fn regression_residual_vanishes_after_the_filter_transient_for_design_model_data
 
 #[test]
 fn hf_one_is_the_exact_step_response() {
-    let mut reg = FilteredRegressor::new(RegressionSettings::default()).unwrap();
+    let mut reg = FilteredRegressor::<3, 4>::new(RegressionSettings::default()).unwrap();
     for k in 0..50 {
         let (_, psi) = reg.update(&zero_inputs(), 1e-3);
         let t = k as f64 * 1e-3;
@@ -213,7 +218,7 @@ fn settings_validate_and_round_trip() {
     assert_eq!(back, s);
     let partial: RegressionSettings = toml::from_str("hold = \"zero\"").unwrap();
     assert_eq!(partial.hold, FilterHold::Zero);
-    let e = FilteredRegressor::new(RegressionSettings {
+    let e = FilteredRegressor::<3, 4>::new(RegressionSettings {
         time_constant: 0.0,
         ..s
     })
@@ -237,8 +242,8 @@ fn the_instrument_is_psi_with_the_reference_velocity_in_closed_form() {
     let ml = smooth_spd(0.3, 1.0).0;
     let q_dot = JointVector::new(0.1, -0.2, 0.05);
     let gap = JointVector::new(0.02, 0.01, -0.03);
-    let mut reg = FilteredRegressor::new(settings).unwrap();
-    let mut same = FilteredRegressor::new(settings).unwrap();
+    let mut reg = FilteredRegressor::<3, 4>::new(settings).unwrap();
+    let mut same = FilteredRegressor::<3, 4>::new(settings).unwrap();
     for k in 0..50 {
         let inputs = RegressionInputs {
             ml,

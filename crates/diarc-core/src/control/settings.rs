@@ -6,6 +6,7 @@ use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
 
 use super::diarc::{Adaptation, DiarcController, DiarcGains, GradientSettings};
+use super::friction::{FrictionLaw, FrictionModel, FrictionSettings, build_friction_law};
 use super::interface::{ControlOutput, Controller, Measurement};
 use super::least_squares::{LeastSquares, LeastSquaresSettings};
 use super::pid::{PidController, PidGains};
@@ -51,6 +52,12 @@ impl ControllerKind {
     pub fn is_backstepping(self) -> bool {
         self != Self::Pid
     }
+
+    /// Whether the kind takes rod friction into its design model when `controller.friction`
+    /// asks for it (diarc, robust; direct ARC's `beta` (23) and the PID have no friction terms).
+    pub fn has_friction_model(self) -> bool {
+        matches!(self, Self::Diarc | Self::Robust)
+    }
 }
 
 impl std::fmt::Display for ControllerKind {
@@ -80,6 +87,10 @@ pub struct ControllerSettings<const N: usize = 3, const P: usize = 4> {
     pub gradient: GradientSettings<P>,
     /// PID gains (pid).
     pub pid: PidGains<N>,
+    /// Rod friction in the design model (diarc, robust; direct ARC and the PID have no
+    /// friction terms and run without). Off by default (and then not written out).
+    #[serde(skip_serializing_if = "FrictionSettings::is_default")]
+    pub friction: FrictionSettings<N>,
 }
 
 /// The paper's arm's defaults ([`ControllerSettings::for_joints`] with `N = 3`). Only this
@@ -103,6 +114,7 @@ impl<const N: usize, const P: usize> ControllerSettings<N, P> {
             regression: RegressionSettings::default(),
             gradient: GradientSettings::default(),
             pid: PidGains::default(),
+            friction: FrictionSettings::default(),
         }
     }
 }
@@ -122,7 +134,8 @@ where
             .validate()
             .map_err(|e| e.reprefix("regression.", "controller.regression."))?;
         self.gradient.validate("controller.gradient")?;
-        self.pid.validate("controller.pid")
+        self.pid.validate("controller.pid")?;
+        self.friction.validate("controller.friction")
     }
 
     /// Build the controller on its model of the arm and hydraulics (checked against the arm's
@@ -165,6 +178,12 @@ where
     ) -> Result<AnyController<N, P>, ModelError> {
         self.validate()?;
         hydraulics.validate_named(&arm.joint_names())?;
+        let with_friction = self.friction.model != FrictionModel::None;
+        if with_friction && self.kind.has_friction_model() {
+            return Ok(AnyController::Friction(build_friction_law(
+                self, arm, hydraulics,
+            )?));
+        }
         let diarc = |adaptation| {
             DiarcController::new(
                 arm.clone(),
@@ -209,13 +228,16 @@ where
 #[derive(Debug, Clone)]
 pub enum AnyController<const N: usize = 3, const P: usize = 4> {
     /// The paper's DIARC.
-    Diarc(DiarcController<N, P>),
+    Diarc(DiarcController<N, P, P>),
     /// Direct ARC (gradient adaptation).
-    DirectArc(DiarcController<N, P>),
+    DirectArc(DiarcController<N, P, P>),
     /// Deterministic robust control (no adaptation).
-    Robust(DiarcController<N, P>),
+    Robust(DiarcController<N, P, P>),
     /// Per-joint PID.
     Pid(PidController<N>),
+    /// DIARC or the robust law with rod friction in the design model (boxed once at build:
+    /// its estimate's length is not `P`, [`crate::control::friction`]).
+    Friction(Box<dyn FrictionLaw<N, P>>),
 }
 
 impl<const N: usize, const P: usize> AnyController<N, P> {
@@ -226,6 +248,7 @@ impl<const N: usize, const P: usize> AnyController<N, P> {
             Self::DirectArc(_) => ControllerKind::DirectArc,
             Self::Robust(_) => ControllerKind::Robust,
             Self::Pid(_) => ControllerKind::Pid,
+            Self::Friction(law) => law.kind(),
         }
     }
 }
@@ -245,6 +268,7 @@ where
                 c.step(measurement, reference, t)
             }
             Self::Pid(c) => c.step(measurement, reference, t),
+            Self::Friction(c) => c.step(measurement, reference, t),
         }
     }
 
@@ -252,6 +276,7 @@ where
         match self {
             Self::Diarc(c) | Self::DirectArc(c) | Self::Robust(c) => c.reset(),
             Self::Pid(c) => c.reset(),
+            Self::Friction(c) => c.reset(),
         }
     }
 }

@@ -26,7 +26,7 @@
 use serde::{Deserialize, Serialize};
 
 use crate::control::least_squares::LeastSquaresSettings;
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints};
 use nalgebra::{SMatrix, SVector};
 
 /// How the estimate `theta^` starts (`controller.estimator.start`).
@@ -62,7 +62,7 @@ pub fn static_estimate<const N: usize, const P: usize>(
     joint_torque: &SVector<f64, N>,
 ) -> SVector<f64, P>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<P>,
 {
     let d = &settings.scale;
     let a_n = SMatrix::<f64, N, P>::from_fn(|r, c| match c {

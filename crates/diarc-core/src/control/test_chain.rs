@@ -100,6 +100,8 @@ where
         gc: s.gc,
         gl: s.gl,
         joint_torque,
+        // No rod friction rows here: the moment arms are not used.
+        moment_arm: SVector::zeros(),
         q_dot: *q_dot,
         reference_q_dot: *q_dot,
     }

@@ -38,18 +38,22 @@ pub fn spool_rate<T: Scalar>(options: &PlantOptions, u_max: f64, command: f64, s
 }
 
 /// Rod friction force (N), acting against the rod velocity `xL'` (m/s): viscous
-/// `b xL'` plus smoothed Coulomb `Fc tanh(xL'/v)`. Subtract it from the rod force.
+/// `b xL'` plus smoothed Coulomb `Fc tanh(xL'/v)`, whose level has the Stribeck excess
+/// `(Fs - Fc) exp(-(xL'/v_st)^2)` when one is set. Subtract it from the rod force.
 #[inline]
 pub fn friction_force<T: Scalar>(options: &PlantOptions, velocity: T) -> T {
     let viscous = velocity.times(options.viscous_friction);
-    if options.coulomb_friction == 0.0 {
+    if options.coulomb_friction == 0.0 && options.stribeck_friction == 0.0 {
         // No Coulomb term (the paper's plant): skip the tanh, `0 * tanh(..)` adds nothing.
         return viscous;
     }
-    viscous
-        + (velocity / T::c(options.coulomb_smoothing_velocity))
-            .tanh()
-            .times(options.coulomb_friction)
+    let sign = (velocity / T::c(options.coulomb_smoothing_velocity)).tanh();
+    if options.stribeck_friction == 0.0 {
+        return viscous + sign.times(options.coulomb_friction);
+    }
+    let r = velocity / T::c(options.stribeck_velocity);
+    let level = (-(r * r)).exp().times(options.stribeck_friction) + T::c(options.coulomb_friction);
+    viscous + sign * level
 }
 
 /// End-of-stroke force (N, positive extends) at extension `xL` (m) and rate `xL'` (m/s): a
@@ -270,6 +274,34 @@ mod tests {
             let loss = out.pressure_force[i] - out.rod_force[i];
             assert!(loss * out.extension_rate[i] > 0.0);
         }
+    }
+
+    /// The Stribeck excess adds `(Fs - Fc) exp(-(v/v_st)^2)` to the Coulomb level (closed
+    /// form at three speeds): the full breakaway force just off zero, 1/e of the excess at
+    /// `v_st`, nothing left at 10 `v_st`; odd in the velocity.
+    #[test]
+    fn stribeck_excess_falls_with_speed() {
+        let o = PlantOptions {
+            coulomb_friction: 150.0,
+            stribeck_friction: 250.0,
+            stribeck_velocity: 0.02,
+            coulomb_smoothing_velocity: 1e-4,
+            ..PlantOptions::default()
+        };
+        let tanh = |v: f64| (v / 1e-4).tanh();
+        let near_zero = friction_force(&o, 2e-3);
+        assert!((near_zero - (150.0 + 250.0 * (-0.01f64).exp()) * tanh(2e-3)).abs() < 1e-9);
+        let at_vst = friction_force(&o, 0.02);
+        assert!((at_vst - (150.0 + 250.0 / std::f64::consts::E)).abs() < 1e-9);
+        let fast = friction_force(&o, 0.2);
+        assert!((fast - 150.0).abs() < 1e-9 * 150.0);
+        assert_eq!(friction_force(&o, -0.02), -at_vst);
+        let bad = PlantOptions {
+            stribeck_velocity: 0.0,
+            ..o
+        };
+        let e = bad.validate(10.0).unwrap_err().to_string();
+        assert!(e.contains("plant_options.stribeck_velocity"), "{e}");
     }
 
     #[test]

@@ -20,6 +20,16 @@ pub struct PlantOptions {
     pub coulomb_friction: f64,
     /// Velocity scale of the smoothed Coulomb law `Fc tanh(xL'/v)`, m/s (> 0).
     pub coulomb_smoothing_velocity: f64,
+    /// Stribeck excess `Fs - Fc` of the breakaway over the Coulomb force, N (>= 0; 0 = none,
+    /// the default, and then not written out): the Coulomb level becomes
+    /// `Fc + (Fs - Fc) exp(-(xL'/v_st)^2)`, a friction that falls with speed before the
+    /// viscous part takes over.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub stribeck_friction: f64,
+    /// Stribeck velocity `v_st`, m/s (> 0). Default 0.01 m/s; written out only with a
+    /// Stribeck excess.
+    #[serde(skip_serializing_if = "is_default_stribeck_velocity")]
+    pub stribeck_velocity: f64,
     /// Valve deadband: `|xv|` below it gives no opening, V.
     pub valve_deadband: f64,
 }
@@ -32,9 +42,22 @@ impl Default for PlantOptions {
             viscous_friction: 0.0,
             coulomb_friction: 0.0,
             coulomb_smoothing_velocity: 1e-3,
+            stribeck_friction: 0.0,
+            stribeck_velocity: DEFAULT_STRIBECK_VELOCITY,
             valve_deadband: 0.0,
         }
     }
+}
+
+/// The default Stribeck velocity, m/s.
+pub const DEFAULT_STRIBECK_VELOCITY: f64 = 0.01;
+
+fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+fn is_default_stribeck_velocity(x: &f64) -> bool {
+    *x == DEFAULT_STRIBECK_VELOCITY
 }
 
 /// Shortest valve time constant accepted when the lag is on, s: 1e-5 (a 16 kHz corner, ten
@@ -71,6 +94,11 @@ impl PlantOptions {
             ),
             ("viscous_friction", self.viscous_friction, MAX_ROD_FRICTION),
             ("coulomb_friction", self.coulomb_friction, MAX_ROD_FRICTION),
+            (
+                "stribeck_friction",
+                self.stribeck_friction,
+                MAX_ROD_FRICTION,
+            ),
         ];
         for (name, value, max) in bounded {
             check_range(&format!("plant_options.{name}"), value, 0.0, max)?;
@@ -79,6 +107,7 @@ impl PlantOptions {
             "plant_options.coulomb_smoothing_velocity",
             self.coulomb_smoothing_velocity,
         )?;
+        check_positive("plant_options.stribeck_velocity", self.stribeck_velocity)?;
         check_range(
             "plant_options.valve_deadband",
             self.valve_deadband,

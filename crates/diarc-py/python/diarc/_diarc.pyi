@@ -963,6 +963,15 @@ class ControlStep:
         """Its rate, shape (N + 1,) [kg/s, N m/s]."""
 
     @property
+    def viscous_hat(self) -> _Array:
+        """Estimated viscous rod friction per cylinder, shape (N,) [N s/m] (zeros without
+        friction in the design model)."""
+
+    @property
+    def coulomb_hat(self) -> _Array:
+        """Estimated Coulomb rod friction per cylinder, shape (N,) [N] (zeros likewise)."""
+
+    @property
     def gamma_min_eigenvalue(self) -> float:
         """Smallest eigenvalue of the adaptation gain / covariance."""
 

@@ -89,6 +89,11 @@ class Result:
         Estimate and truth of ``theta = [mL, Tn1, ..., TnN]``.
     theta_hat_rate : ndarray, shape (T, P) [kg/s, N m/s]
         Rate of the estimate.
+    viscous_hat : ndarray, shape (T, N) [N s/m]
+        Estimated viscous rod friction per cylinder (zeros without friction in the
+        controller's design model, ``controller.friction``).
+    coulomb_hat : ndarray, shape (T, N) [N]
+        Estimated Coulomb rod friction per cylinder (zeros likewise).
     gamma_min_eigenvalue, gamma_max_eigenvalue : ndarray, shape (T,)
         Extreme eigenvalues of the adaptation gain / covariance (normalised units).
     resets : ndarray of uint64, shape (T,)
@@ -137,6 +142,8 @@ class Result:
     disturbance: _F
     theta_hat: _F
     theta_hat_rate: _F
+    viscous_hat: _F
+    coulomb_hat: _F
     theta_true: _F
     gamma_min_eigenvalue: _F
     gamma_max_eigenvalue: _F

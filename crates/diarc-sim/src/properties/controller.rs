@@ -4,6 +4,7 @@ use std::sync::OnceLock;
 
 use diarc_core::JointVector;
 use diarc_core::arm::ArmModel;
+use diarc_core::control::friction::FrictionModel;
 use diarc_core::control::least_squares::{ChangeDetectionSettings, ChangeResponse};
 use diarc_core::control::{
     AnyController, ControlOutput, Controller, ControllerKind, ControllerSettings, Measurement,
@@ -22,6 +23,17 @@ pub struct ControllerCase {
     pub steps: Vec<(Measurement, Reference)>,
     /// The least squares' change detector (`None`: the default, off).
     pub detection: Option<ChangeDetectionSettings>,
+    /// Rod friction in the design model (the first byte's top two bits; diarc and robust).
+    pub friction: FrictionModel,
+}
+
+/// The rod friction model the first byte's top two bits ask for.
+fn friction_of(byte: u8) -> FrictionModel {
+    [
+        FrictionModel::None,
+        FrictionModel::Viscous,
+        FrictionModel::ViscousCoulomb,
+    ][usize::from(byte >> 6) % 3]
 }
 
 /// The detector the first byte's high bits ask for (bit 2 on, bit 3 the threshold, bits 4-5
@@ -48,7 +60,8 @@ fn detection_of(byte: u8) -> Option<ChangeDetectionSettings> {
 }
 
 impl ControllerCase {
-    /// Decode a case: the first byte picks the kind (and, by its high bits, the change detector),
+    /// Decode a case: the first byte picks the kind (and, by its high bits, the change detector
+    /// and the rod friction model),
     /// then each step reads 24 values (q, q', P1, P2; qd and its three derivatives) around
     /// the paper's operating point. At most 64 steps.
     pub fn from_bytes(bytes: &[u8]) -> Self {
@@ -57,6 +70,7 @@ impl ControllerCase {
         let first = src.byte();
         let kind = kinds[usize::from(first) % kinds.len()];
         let detection = detection_of(first);
+        let friction = friction_of(first);
         let q0 = [0.0, 0.35, -1.4];
         let mut steps = Vec::new();
         while !src.is_empty() && steps.len() < 64 {
@@ -81,6 +95,7 @@ impl ControllerCase {
             kind,
             steps,
             detection,
+            friction,
         }
     }
 
@@ -94,6 +109,7 @@ impl ControllerCase {
         if let Some(d) = self.detection {
             settings.estimator.change_detection = d;
         }
+        settings.friction.model = self.friction;
         settings
             .build(&ArmModel::default_arm(), &HydraulicParams::default_arm())
             .expect("the default controller builds")
@@ -107,9 +123,13 @@ fn is_finite_input(m: &Measurement, r: &Reference) -> bool {
             .all(|v| v.iter().all(|x| x.is_finite()))
 }
 
-fn bits(out: &ControlOutput) -> [u64; 7] {
-    let (u, th) = (out.command, out.diagnostics.theta_hat);
-    [u[0], u[1], u[2], th[0], th[1], th[2], th[3]].map(f64::to_bits)
+fn bits(out: &ControlOutput) -> [u64; 13] {
+    let d = &out.diagnostics;
+    let (u, th, b, fc) = (out.command, d.theta_hat, d.viscous_hat, d.coulomb_hat);
+    [
+        u[0], u[1], u[2], th[0], th[1], th[2], th[3], b[0], b[1], b[2], fc[0], fc[1], fc[2],
+    ]
+    .map(f64::to_bits)
 }
 
 /// Step `controller` through `steps` (sample `k` at `t = k Ts`) and panic on a broken
@@ -135,9 +155,15 @@ pub fn check_controller_steps(
             out.command
         );
         assert!(
-            d.theta_hat.iter().all(|x| x.is_finite()),
-            "step {k}: estimate {:?} not finite for {m:?} {r:?}",
             d.theta_hat
+                .iter()
+                .chain(&d.viscous_hat)
+                .chain(&d.coulomb_hat)
+                .all(|x| x.is_finite()),
+            "step {k}: estimate {:?} (friction {:?}, {:?}) not finite for {m:?} {r:?}",
+            d.theta_hat,
+            d.viscous_hat,
+            d.coulomb_hat
         );
         if is_finite_input(m, r) {
             let s = shadow.step(m, r, t);
@@ -157,7 +183,7 @@ pub fn check_controller_steps(
 
 /// The fuzz entry point: decode `bytes` ([`ControllerCase::from_bytes`]) and check the steps.
 /// The four controllers are built once and cloned for each input (built anew with a change
-/// detector).
+/// detector or a friction model).
 pub fn fuzz_controller(bytes: &[u8]) {
     static BUILT: OnceLock<Vec<AnyController>> = OnceLock::new();
     let case = ControllerCase::from_bytes(bytes);
@@ -168,12 +194,13 @@ pub fn fuzz_controller(bytes: &[u8]) {
                     kind,
                     steps: vec![],
                     detection: None,
+                    friction: FrictionModel::None,
                 }
                 .controller()
             })
             .to_vec()
     });
-    let mut c = if case.detection.is_some() {
+    let mut c = if case.detection.is_some() || case.friction != FrictionModel::None {
         case.controller()
     } else {
         built

@@ -1,6 +1,6 @@
 //! Built-in scenarios, embedded in the binary: `paper-constant` (the default),
 //! `paper-gaussian`, and the `robust-*` family that breaks one assumption of the design model
-//! at a time (valve lag, deadband, friction, leakage, bulk-modulus error, payload picked up and dropped
+//! at a time (valve lag, deadband, friction of two shapes, leakage, bulk-modulus error, payload picked up and dropped
 //! at rest and while moving, sensor noise), all on the paper's arm; and `excavator-constant` and `excavator-gaussian`
 //! on the 4-DOF excavator.
 
@@ -9,7 +9,7 @@ use crate::error::SimError;
 use diarc_core::sizes::{Joints, ParamSize};
 
 /// Name and TOML text of each built-in scenario.
-const BUILTINS: [(&str, &str); 12] = [
+const BUILTINS: [(&str, &str); 13] = [
     (
         "paper-constant",
         include_str!("../../scenarios/paper-constant.toml"),
@@ -29,6 +29,10 @@ const BUILTINS: [(&str, &str); 12] = [
     (
         "robust-friction",
         include_str!("../../scenarios/robust-friction.toml"),
+    ),
+    (
+        "robust-friction-stribeck",
+        include_str!("../../scenarios/robust-friction-stribeck.toml"),
     ),
     (
         "robust-leakage",

@@ -102,7 +102,7 @@ macro_rules! estimator {
 pub const SIGNALS: [Signal; SIGNAL_COUNT] = Sample::<3, 4>::SIGNALS;
 
 /// How many signals there are.
-pub const SIGNAL_COUNT: usize = 28;
+pub const SIGNAL_COUNT: usize = 30;
 
 impl<const N: usize, const P: usize> Sample<N, P> {
     /// Every recorded signal of an arm of `N` joints, in channel order, then field order within
@@ -162,6 +162,20 @@ impl<const N: usize, const P: usize> Sample<N, P> {
             "kg/s, N m/s",
             "Estimate rate (kg/s, N m/s)",
             numbers!(diagnostics.theta_hat_rate)
+        ),
+        estimator!(
+            viscous_hat,
+            PerJoint,
+            "N s/m",
+            "Estimated viscous rod friction per cylinder (N s/m), 0 without friction in the model",
+            numbers!(diagnostics.viscous_hat)
+        ),
+        estimator!(
+            coulomb_hat,
+            PerJoint,
+            "N",
+            "Estimated Coulomb rod friction per cylinder (N), 0 without friction in the model",
+            numbers!(diagnostics.coulomb_hat)
         ),
         estimator!(
             gamma_min_eigenvalue,

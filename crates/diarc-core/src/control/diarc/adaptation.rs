@@ -1,6 +1,9 @@
 //! How the DIARC law obtains `theta^`: the indirect least-squares estimator (34)-(37) of the
 //! paper, the direct gradient law of the ARC baseline (on the overparametrised `beta` (23)), or
-//! no adaptation (deterministic robust); for `N` joints and `P = N + 1` parameters.
+//! no adaptation (deterministic robust); for `N` joints and an estimate of `P` entries: `theta`
+//! itself (`N + 1`), or with rod friction coefficients after it for the least squares and the
+//! fixed estimate ([`crate::control::friction`]; the gradient law's `beta` has no friction terms,
+//! so it is built with `P = N + 1` only).
 
 use nalgebra::SVector;
 use serde::{Deserialize, Serialize};
@@ -12,7 +15,7 @@ use super::beta::{
 use crate::control::least_squares::{LeastSquares, LeastSquaresSettings};
 use crate::control::regression::{FilteredRegressor, RegressionInputs};
 use crate::error::{ModelError, check_positive};
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints};
 
 /// Gains of the direct (gradient) adaptation of the overparametrised `beta` (23),
 /// `beta^' = Proj(sat(Gamma tau))` with `tau = E phi2^T z2 + phi3^T z3` (17), (31).
@@ -128,9 +131,12 @@ pub(crate) enum Adaptation<const N: usize = 3, const P: usize = 4> {
 
 impl<const N: usize, const P: usize> Adaptation<N, P>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<P>,
 {
+    /// The gradient law of direct ARC, `P = N + 1` (its `beta` (23) is a function of `theta`
+    /// alone).
     pub fn gradient(settings: &GradientSettings<P>, estimator: &LeastSquaresSettings<P>) -> Self {
+        debug_assert_eq!(P, N + 1, "direct ARC has no friction terms");
         Self::Gradient(GradientAdaptation::new(settings, estimator))
     }
 

@@ -4,7 +4,8 @@
 //! `z1 = q - qd`, `qr' = qd' - k1 z1`, `z2 = q' - qr'`, `qr'' = qd'' - k1 (q' - qd')`;
 //! `J^T PLd = M^ qr'' + C^ qr' + G^ - theta2^ - dc - K2 z2 - Ks2 z2` with `M^ = Mc + ML theta1^`
 //! (15) and `J = dxL/dq` diagonal, so `PLd_i = (...)_i / J_i`; for an arm of `N` joints
-//! (`theta` of `P = N + 1` entries).
+//! (`theta` of `P = N + 1` entries). With rod friction in the model the estimated friction
+//! force is added at the rod, `PLd_i += F^_i(xL'_i)` ([`crate::control::friction`]).
 
 use nalgebra::{SMatrix, SVector};
 
@@ -29,6 +30,9 @@ pub(crate) struct StepOneInputs<T: Scalar, const N: usize = 3, const P: usize = 
     pub theta: SVector<T, P>,
     /// Fast compensation torque (N m).
     pub dc: SVector<T, N>,
+    /// The estimated rod friction force `F^(xL')` (N) at the measured rod velocity, added to
+    /// `PLd` ([`crate::control::friction`]); `None` without friction in the model.
+    pub rod_friction: Option<SVector<T, N>>,
     /// `qd`, `qd'`, `qd''` (rad, rad/s, rad/s^2).
     pub qd: SVector<T, N>,
     pub qd_dot: SVector<T, N>,
@@ -153,7 +157,10 @@ fn step_one_with_split<T: Scalar, const N: usize, const P: usize>(
         m * qr_ddot + cc_qr + cl_qr * x.theta[0] + g - tn - x.dc - k2.component_mul(&z2);
     let robust_torque = -ks2.component_mul(&z2);
     let pld_robust = robust_torque.component_div(j);
-    let pld = (model_torque + robust_torque).component_div(j);
+    let mut pld = (model_torque + robust_torque).component_div(j);
+    if let Some(friction) = x.rod_friction {
+        pld += friction;
+    }
     StepOne {
         z1,
         z2,

@@ -14,8 +14,9 @@
 //! `beta^` (`I^`, `I^'`, `q''^` of (27) from the coefficients of (3)-(4), module `phi3`), and
 //! `tau = E phi2^T z2 + phi3^T z3` from `V3 + 1/2 beta~^T Gamma^-1 beta~`.
 //!
-//! Generic over the joint count `N` (1..=6) and the parameter count `P = N + 1`; the paper's
-//! arm is `N = 3`, the default.
+//! Generic over the joint count `N` (1..=6), the parameter count `P = N + 1` and the length `A`
+//! of the estimate: `P`, or `2 N + 1` / `3 N + 1` with rod friction coefficients after `theta`
+//! ([`crate::control::friction`]); the paper's arm is `N = 3`, the default, without friction.
 
 mod adaptation;
 mod beta;
@@ -45,13 +46,15 @@ use super::regression::RegressionInputs;
 use super::static_start::{EstimateStart, at_rest, static_estimate};
 use super::trajectory::Reference;
 use crate::arm::{ArmModel, JointTrig, adjugate, coriolis_split, determinant, payload_split_rate};
+use crate::control::friction::rod_friction;
 use crate::hydraulics::{CylinderGeometry, HydraulicParams, OffsetTrig};
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints, ParamSize, friction_terms};
 
 /// The DIARC law (and, by its adaptation, the robust and direct-ARC baselines) for an arm of
-/// `N` joints with `P = N + 1` parameters.
+/// `N` joints with `P = N + 1` parameters and an estimate of `A` entries (`A = P` without rod
+/// friction in the model).
 #[derive(Debug, Clone)]
-pub struct DiarcController<const N: usize = 3, const P: usize = 4> {
+pub struct DiarcController<const N: usize = 3, const P: usize = 4, const A: usize = 4> {
     arm: ArmModel<N>,
     hydraulics: HydraulicParams<N>,
     geometry: [CylinderGeometry; N],
@@ -59,10 +62,13 @@ pub struct DiarcController<const N: usize = 3, const P: usize = 4> {
     offset_trig: OffsetTrig<N>,
     gains: DiarcGains<N>,
     sample_time: f64,
-    adaptation: Adaptation<N, P>,
-    initial_adaptation: Adaptation<N, P>,
+    adaptation: Adaptation<N, A>,
+    initial_adaptation: Adaptation<N, A>,
     /// The estimator settings when `theta^` starts from the holding pressures (else `None`).
-    holding_start: Option<LeastSquaresSettings<P>>,
+    holding_start: Option<LeastSquaresSettings<A>>,
+    /// Smoothing velocity `v_s` of the Coulomb term of the rod friction model (m/s; used when
+    /// `A > P`).
+    friction_smoothing: f64,
     /// Whether the first sample has been taken (since construction or [`Controller::reset`]).
     started: bool,
     /// Fast dynamic compensation torque `dc` (N m) and its last rate (N m/s).
@@ -71,16 +77,18 @@ pub struct DiarcController<const N: usize = 3, const P: usize = 4> {
     /// Test knob: the share of `phi3^T z3` in direct ARC's `tau` (1).
     #[cfg(test)]
     phi3_share: f64,
+    /// `P` is a parameter of the type only through `A` and the output.
+    _theta: std::marker::PhantomData<[f64; P]>,
 }
 
 /// On the first sample: start `theta^` from the holding pressures if so configured (`settings`)
 /// and the arm is at rest ([`crate::control::static_start`]).
-fn start_estimate<const N: usize, const P: usize>(
-    settings: Option<&LeastSquaresSettings<P>>,
-    adaptation: &mut Adaptation<N, P>,
+fn start_estimate<const N: usize, const A: usize>(
+    settings: Option<&LeastSquaresSettings<A>>,
+    adaptation: &mut Adaptation<N, A>,
     at_start: &RegressionInputs<N>,
 ) where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<A>,
 {
     if let Some(settings) = settings
         && at_rest(&at_start.q_dot)
@@ -95,9 +103,9 @@ fn dual<const D: usize>(x: &SVector<f64, D>, dx: &SVector<f64, D>) -> SVector<Du
     SVector::from_fn(|i, _| Dual64::new(x[i], dx[i]))
 }
 
-impl<const N: usize, const P: usize> DiarcController<N, P>
+impl<const N: usize, const P: usize, const A: usize> DiarcController<N, P, A>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: ParamSize<P> + EstimateSize<A>,
 {
     /// Build the law on the controller's model of the arm and hydraulics (which may differ from
     /// the true plant's), sampled every `sample_time` (s).
@@ -105,8 +113,8 @@ where
         arm: ArmModel<N>,
         hydraulics: HydraulicParams<N>,
         gains: DiarcGains<N>,
-        adaptation: Adaptation<N, P>,
-        estimator: &LeastSquaresSettings<P>,
+        adaptation: Adaptation<N, A>,
+        estimator: &LeastSquaresSettings<A>,
         sample_time: f64,
     ) -> Self {
         let geometry = hydraulics.geometry();
@@ -123,15 +131,29 @@ where
             adaptation,
             holding_start,
             started: false,
+            friction_smoothing: 1e-3,
             dc: SVector::zeros(),
             dc_rate: SVector::zeros(),
             #[cfg(test)]
             phi3_share: 1.0,
+            _theta: std::marker::PhantomData,
         }
+    }
+
+    /// The same law with the rod friction model's smoothing velocity `v_s` (m/s).
+    pub(crate) fn with_friction(mut self, smoothing_velocity: f64) -> Self {
+        self.friction_smoothing = smoothing_velocity;
+        self
     }
 
     /// The current parameter estimate `[mL (kg), Tn (N m)]`.
     pub fn theta_hat(&self) -> SVector<f64, P> {
+        self.adaptation.estimate().0.fixed_rows::<P>(0).into_owned()
+    }
+
+    /// The whole estimate: `theta^` and, with rod friction in the model, the viscous
+    /// coefficients (N s/m) and Coulomb levels (N) after it.
+    pub fn estimate(&self) -> SVector<f64, A> {
         self.adaptation.estimate().0
     }
 
@@ -176,6 +198,7 @@ where
             gc: split.gc,
             gl: split.gl,
             joint_torque,
+            moment_arm: j,
             q_dot: m.q_dot,
             reference_q_dot: r.qd_dot,
         };
@@ -187,8 +210,18 @@ where
             );
         }
         let mut report: AdaptationReport = self.adaptation.update_indirect(&regression, dt);
-        let (theta, theta_rate) = self.adaptation.estimate();
+        let (estimate, estimate_rate) = self.adaptation.estimate();
+        let theta = estimate.fixed_rows::<P>(0).into_owned();
+        let theta_rate = estimate_rate.fixed_rows::<P>(0).into_owned();
         let tn = SVector::<f64, N>::from_fn(|i, _| theta[1 + i]);
+        // The rod friction torque J F^(J q') of the model (N m), if it has friction.
+        let has_friction = friction_terms(N, A) > 0;
+        let friction_torque = if has_friction {
+            let v = j.component_mul(&m.q_dot);
+            j.component_mul(&rod_friction(&estimate, &v, self.friction_smoothing))
+        } else {
+            SVector::zeros()
+        };
         let k1 = SVector::from(self.gains.k1);
         let qr_dot = r.qd_dot - k1.component_mul(&(m.q - r.qd));
 
@@ -208,10 +241,13 @@ where
             let q_ddot = bm.det_times_acceleration(beta, &(joint_torque + self.dc)) / det;
             (q_ddot, det, bm.det_rate(beta), bm.det_links())
         } else {
-            let accel_torque =
+            let mut accel_torque =
                 joint_torque - split.coriolis_matrix(theta[0]) * m.q_dot - split.gravity(theta[0])
                     + tn
                     + self.dc;
+            if has_friction {
+                accel_torque -= friction_torque;
+            }
             let adj = adjugate(&m_hat);
             let det = (0..N).map(|k| m_hat[(0, k)] * adj[(k, 0)]).sum::<f64>();
             let m_rate = split_dual.mc.map(|d| d.eps) + split_dual.ml.map(|d| d.eps) * theta[0];
@@ -223,12 +259,23 @@ where
             (q_ddot, det, (adj * m_rate).trace(), determinant(&split.mc))
         };
 
-        // Step 1 and its total derivative in one dual pass.
+        // Step 1 and its total derivative in one dual pass; the friction force at the rod
+        // velocity J q' along (J' q' + J q''^) and the coefficients' rates.
+        let q_dot_dual = dual(&m.q_dot, &q_ddot_hat);
+        let rod_friction_force = has_friction.then(|| {
+            let v = j_dual.component_mul(&q_dot_dual);
+            rod_friction(
+                &dual(&estimate, &estimate_rate),
+                &v,
+                self.friction_smoothing,
+            )
+        });
         let x = StepOneInputs {
             q: q_dual,
-            q_dot: dual(&m.q_dot, &q_ddot_hat),
+            q_dot: q_dot_dual,
             theta: dual(&theta, &theta_rate),
             dc: dual(&self.dc, &self.dc_rate),
+            rod_friction: rod_friction_force,
             qd: dual(&r.qd, &r.qd_dot),
             qd_dot: dual(&r.qd_dot, &r.qd_ddot),
             qd_ddot: dual(&r.qd_ddot, &r.qd_dddot),
@@ -309,6 +356,8 @@ where
                 command_unsaturated: s2.command_unsaturated,
                 theta_hat: theta,
                 theta_hat_rate: theta_rate,
+                viscous_hat: friction_part(&estimate, 1),
+                coulomb_hat: friction_part(&estimate, 2),
                 gamma_min_eigenvalue: report.gamma_min_eigenvalue,
                 gamma_max_eigenvalue: report.gamma_max_eigenvalue,
                 resets: report.resets,
@@ -325,9 +374,22 @@ where
     }
 }
 
-impl<const N: usize, const P: usize> Controller<N, P> for DiarcController<N, P>
+/// The rod friction coefficients of term `k` (1 viscous, N s/m; 2 Coulomb, N) in an estimate
+/// of `A` entries; zeros if it has no such term.
+fn friction_part<const N: usize, const A: usize>(
+    estimate: &SVector<f64, A>,
+    k: usize,
+) -> SVector<f64, N> {
+    if friction_terms(N, A) >= k {
+        SVector::from_fn(|i, _| estimate[1 + k * N + i])
+    } else {
+        SVector::zeros()
+    }
+}
+
+impl<const N: usize, const P: usize, const A: usize> Controller<N, P> for DiarcController<N, P, A>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: ParamSize<P> + EstimateSize<A>,
 {
     fn step(
         &mut self,

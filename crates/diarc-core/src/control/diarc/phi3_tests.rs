@@ -75,6 +75,7 @@ where
         q_dot: SVector::from_fn(|i, _| Dual64::new(q_dot[i], q_ddot[i])),
         theta: SVector::from_fn(|i, _| Dual64::new(theta_hat[i], theta_rate[i])),
         dc: SVector::zeros(),
+        rod_friction: None,
         qd: SVector::from_fn(|i, _| Dual64::new(q[i] + err[i], 0.3)),
         qd_dot: SVector::from_fn(|i, _| Dual64::new(0.3 - 0.1 * i as f64, 1.0)),
         qd_ddot: SVector::from_fn(|i, _| Dual64::new(1.0, -2.0 + i as f64)),

@@ -7,11 +7,11 @@ use nalgebra::{SMatrix, SVector};
 use super::change_detection::ChangeResponse;
 use super::{EstimatorDiagnostics, LeastSquares, symmetrise};
 use crate::control::regression::Regressor;
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints};
 
 impl<const N: usize, const P: usize> LeastSquares<N, P>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<P>,
 {
     /// Run the detector on this sample (`error = y - Psi^T theta^` before the update, N m),
     /// respond to an alarm, fill `diag`'s change fields, and return the forgetting factor

@@ -29,7 +29,8 @@
 //! * **Reset.** After the update, `lambda_min(Gamma) <= rho1` resets `Gamma = rho0 I`.
 //!
 //! For `N` joints the estimate has `P = N + 1` parameters `theta = [mL, Tn_1..Tn_N]`
-//! (`Joints<N>: ParamSize<P>`, [`crate::sizes`]).
+//! (`Joints<N>: ParamSize<P>`, [`crate::sizes`]), or `2 N + 1` / `3 N + 1` with rod friction
+//! coefficients after them ([`crate::control::friction`]; `Joints<N>: EstimateSize<P>`).
 //!
 //! The update allocates nothing (P x P stack Cholesky and symmetric eigenvalues) and cannot fail;
 //! health comes back as [`EstimatorDiagnostics`].
@@ -47,7 +48,7 @@ use super::projection::{ParamBox, project};
 use super::rate_limit::saturate_rate;
 use super::regression::Regressor;
 use crate::error::ModelError;
-use crate::sizes::{Joints, ParamSize};
+use crate::sizes::{EstimateSize, Joints};
 use nalgebra::{SMatrix, SVector};
 
 /// What one [`LeastSquares::update`] did.
@@ -100,7 +101,7 @@ fn symmetrise<const P: usize>(m: &SMatrix<f64, P, P>) -> SMatrix<f64, P, P> {
 
 impl<const N: usize, const P: usize> LeastSquares<N, P>
 where
-    Joints<N>: ParamSize<P>,
+    Joints<N>: EstimateSize<P>,
 {
     /// Whether the estimate, its rate and the information matrix are all finite.
     pub fn is_finite(&self) -> bool {

@@ -7,6 +7,7 @@ use super::*;
 use crate::arm::random_chain::SplitMix;
 use crate::control::test_chain::{Motion, exact_regressor, random_theta};
 use crate::plant::random_plant::random_arm;
+use crate::sizes::ParamSize;
 
 /// The sample time of these runs (s).
 const DT: f64 = 0.01;

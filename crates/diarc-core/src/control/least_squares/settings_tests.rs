@@ -65,13 +65,13 @@ fn invalid_settings_name_the_field() {
         ),
     ];
     for (s, field) in cases {
-        let e = LeastSquares::new(s).unwrap_err();
+        let e = LeastSquares::<3, 4>::new(s).unwrap_err();
         assert!(e.to_string().contains(field), "{field}: {e}");
     }
     let mut s = d;
     s.bounds.max[3] = -70.0;
     assert!(
-        LeastSquares::new(s)
+        LeastSquares::<3, 4>::new(s)
             .unwrap_err()
             .to_string()
             .contains("least_squares.bounds.max[3]")

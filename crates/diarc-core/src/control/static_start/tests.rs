@@ -8,6 +8,7 @@ use super::*;
 use crate::arm::payload_split;
 use crate::control::{Controller, ControllerKind, ControllerSettings, Measurement, Reference};
 use crate::plant::Plant;
+use crate::sizes::ParamSize;
 use crate::{JointVector, ParamVector};
 
 /// `(Gc, GL)` (N m, N m/kg) of the default arm at `q` (rad).
