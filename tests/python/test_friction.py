@@ -11,8 +11,8 @@ import pytest
 
 import diarc
 
-#: Simulated time (s): long enough for the estimates to move, short for the test.
-DURATION = 2.0
+#: Simulated time (s): the whole scenario (the Coulomb levels settle over its pulses).
+DURATION = 10.0
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +29,7 @@ def test_friction_estimates_are_arrays_per_cylinder_and_in_the_summary(friction_
     assert np.array_equal(r.viscous_hat[-1], f["viscous_hat"])
     assert np.array_equal(r.coulomb_hat[-1], f["coulomb_hat"])
     assert f["viscous_true"] == 2000.0 and f["coulomb_true"] == 200.0
-    # Started at 0 (the default initial estimate), the estimates have moved to the truth.
+    # Started at 0 (the default initial estimate), the estimates end within 10 % of the truth.
     assert np.all(r.viscous_hat[0] == 0.0)
     assert np.all(np.abs(r.viscous_hat[-1] - 2000.0) < 0.1 * 2000.0), r.viscous_hat[-1]
     assert np.all(np.abs(r.coulomb_hat[-1] - 200.0) < 0.1 * 200.0), r.coulomb_hat[-1]

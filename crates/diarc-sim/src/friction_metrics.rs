@@ -82,8 +82,10 @@ mod tests {
 
     #[test]
     fn errors_are_relative_to_the_truth_or_the_scale() {
-        let mut settings = FrictionSettings::<2>::default();
-        settings.model = FrictionModel::ViscousCoulomb;
+        let mut settings = FrictionSettings::<2> {
+            model: FrictionModel::ViscousCoulomb,
+            ..Default::default()
+        };
         let options = PlantOptions {
             viscous_friction: 2000.0,
             ..PlantOptions::default()

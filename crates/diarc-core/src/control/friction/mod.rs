@@ -27,7 +27,7 @@ mod settings;
 pub use law::FrictionLaw;
 pub(crate) use law::build_friction_law;
 pub(crate) use rows::FrictionRows;
-pub use settings::{FrictionModel, FrictionParameter, FrictionSettings};
+pub use settings::{FrictionModel, FrictionParameter, FrictionSettings, MAX_SMOOTHING_VELOCITY};
 
 use nalgebra::SVector;
 
@@ -50,7 +50,7 @@ pub(crate) fn rod_friction<T: Scalar, const N: usize, const A: usize>(
             force = estimate[1 + N + i] * v;
         }
         if terms >= 2 {
-            force = force + estimate[1 + 2 * N + i] * (v / T::c(smoothing_velocity)).tanh();
+            force += estimate[1 + 2 * N + i] * (v / T::c(smoothing_velocity)).tanh();
         }
         force
     })

@@ -21,6 +21,9 @@ use crate::sizes::friction_terms;
 
 use crate::control::regression::RegressionInputs;
 
+/// Time left on a gate (s) below which it counts as run down: far below any sample time.
+const GATE_ROUND_OFF: f64 = 1e-9;
+
 /// The filter states of the friction rows and the stick-band gate, for `N` joints.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct FrictionRows<const N: usize> {
@@ -101,7 +104,8 @@ impl<const N: usize> FrictionRows<N> {
     /// Zero the instrument's columns of the joints in (or just out of) the stick band.
     pub fn gate<const P: usize>(&self, zeta: &mut SMatrix<f64, P, N>) {
         for i in 0..N {
-            if self.gated_for[i] > 0.0 {
+            // Up to round-off of the time left (s) after the steps that ran it down.
+            if self.gated_for[i] > GATE_ROUND_OFF {
                 zeta.column_mut(i).fill(0.0);
             }
         }
@@ -114,5 +118,63 @@ impl<const N: usize> FrictionRows<N> {
                 psi[(1 + (k + 1) * N + i, i)] = self.state[k][i];
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at_rate(q_dot: [f64; 2]) -> RegressionInputs<2> {
+        RegressionInputs {
+            mc: SMatrix::identity(),
+            ml: SMatrix::identity(),
+            mc_dot: SMatrix::zeros(),
+            ml_dot: SMatrix::zeros(),
+            cc_qdot: SVector::zeros(),
+            cl_qdot: SVector::zeros(),
+            gc: SVector::zeros(),
+            gl: SVector::zeros(),
+            joint_torque: SVector::zeros(),
+            moment_arm: SVector::from([0.1, -0.2]),
+            q_dot: SVector::from(q_dot),
+            reference_q_dot: SVector::zeros(),
+        }
+    }
+
+    /// The rows' inputs are `-J xL'` and `-J tanh(xL'/v_s)` (closed form), and the gate holds
+    /// a joint's instrument column at zero while its rod is slower than the band and for three
+    /// filter time constants after, the other joint's untouched.
+    #[test]
+    fn the_stick_band_gates_a_slow_joint_for_three_time_constants() {
+        let (dt, tau) = (1e-3, 0.01);
+        let mut rows = FrictionRows::<2>::new(1e-3, 5e-3);
+        let slow = at_rate([0.01, 0.5]); // rod speeds 1 mm/s and 100 mm/s
+        let u = rows.inputs(&slow);
+        assert!((u[0][0] + 0.1 * 0.1 * 0.01).abs() < 1e-15);
+        assert!((u[1][1] - 0.2 * (-0.1f64 / 1e-3).tanh()).abs() < 1e-15);
+        let zeta_after = |rows: &FrictionRows<2>| {
+            let mut zeta = SMatrix::<f64, 7, 2>::repeat(1.0);
+            rows.gate(&mut zeta);
+            (zeta.column(0).sum(), zeta.column(1).sum())
+        };
+        rows.take(u, &slow, dt, tau);
+        assert_eq!(zeta_after(&rows), (0.0, 7.0));
+        // Joint 0 moves again: gated for 3 tau = 30 samples more, then back.
+        let fast = at_rate([0.5, 0.5]);
+        for k in 1..=31 {
+            rows.take(rows.inputs(&fast), &fast, dt, tau);
+            let (c0, _) = zeta_after(&rows);
+            assert_eq!(c0 == 0.0, k < 30, "sample {k}");
+        }
+        // A band of 0 never gates.
+        let mut off = FrictionRows::<2>::new(1e-3, 0.0);
+        off.take(
+            off.inputs(&at_rate([0.0, 0.0])),
+            &at_rate([0.0, 0.0]),
+            dt,
+            tau,
+        );
+        assert_eq!(zeta_after(&off), (7.0, 7.0));
     }
 }

@@ -40,8 +40,10 @@ fn rod_friction_is_the_plants_model() {
 /// Coulomb, and keeps every scalar setting.
 #[test]
 fn extend_lays_out_theta_then_viscous_then_coulomb() {
-    let mut theta = LeastSquaresSettings::<4>::default();
-    theta.alpha = 0.3;
+    let mut theta = LeastSquaresSettings::<4> {
+        alpha: 0.3,
+        ..Default::default()
+    };
     theta.change_detection.enabled = true;
     let mut friction = FrictionSettings::<3>::default();
     friction.viscous.initial = [100.0, 200.0, 300.0];
