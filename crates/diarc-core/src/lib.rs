@@ -52,6 +52,7 @@ pub mod plant;
 pub mod properties;
 pub mod scalar;
 pub mod sizes;
+pub mod spd;
 
 pub use error::ModelError;
 

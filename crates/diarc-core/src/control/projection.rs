@@ -12,6 +12,7 @@
 //! the box, and `theta~^T Gamma^-1 (Proj(xi) - xi) <= 0` for every `theta` in the box.
 
 use crate::error::{ModelError, check_finite};
+use crate::spd::{cholesky_leading, cholesky_solve_leading};
 use nalgebra::{SMatrix, SVector};
 use serde::{Deserialize, Serialize};
 
@@ -102,7 +103,7 @@ fn outward<const P: usize>(bounds: &ParamBox<P>, theta: &SVector<f64, P>, i: usi
 ///
 /// `P` is at most 19 (`3 N + 1` with rod friction, `N <= MAX_JOINTS`), so the face sets fit a
 /// `u32` bit mask. The search visits the subsets of the `k` faces at a bound only (`2^k`
-/// candidate sets at most, each a P x P stack Cholesky solve; smallest first, so it usually
+/// candidate sets at most, each a Cholesky solve of its size; smallest first, so it usually
 /// stops at the first sizes).
 pub fn project<const P: usize>(
     bounds: &ParamBox<P>,
@@ -163,31 +164,56 @@ pub fn project<const P: usize>(
 
 /// For the active set `set` (bit i = face of parameter i, outward normal `sign[i] e_i`): the rate
 /// `xi - Gamma N lambda` with `(N^T Gamma N) lambda = N^T xi`, and `lambda` (zero off the set).
-/// The reduced system is embedded in a P x P SPD matrix (identity rows off the set), so it is
-/// solved by a stack Cholesky factorisation.
+/// The reduced `k x k` system (`k` faces) is gathered into the leading block of a stack matrix
+/// and solved by its Cholesky factorisation, `k^3 / 6` multiply-adds.
 fn solve_active_set<const P: usize>(
     set: u32,
     sign: &SVector<f64, P>,
     xi: &SVector<f64, P>,
     gamma: &SMatrix<f64, P, P>,
 ) -> (SVector<f64, P>, SVector<f64, P>) {
-    let on = |i: usize| set & (1 << i) != 0;
-    let k = SMatrix::<f64, P, P>::from_fn(|i, j| match (on(i), on(j)) {
-        (true, true) => sign[i] * sign[j] * gamma[(i, j)],
-        _ if i == j => 1.0,
-        _ => 0.0,
-    });
-    let b = SVector::from_fn(|i, _| if on(i) { sign[i] * xi[i] } else { 0.0 });
-    let lambda = match k.cholesky() {
-        Some(ch) => ch.solve(&b),
-        None => {
-            return (
-                SVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }),
-                SVector::zeros(),
-            );
+    // The faces of the set, in order: face[r] is the parameter of reduced row r.
+    let mut face = [0usize; P];
+    let mut k = 0;
+    for (i, slot) in (0..P).filter(|&i| set & (1 << i) != 0).zip(face.iter_mut()) {
+        *slot = i;
+        k += 1;
+    }
+    let reduced = SMatrix::<f64, P, P>::from_fn(|r, c| {
+        if r < k && c < k {
+            let (i, j) = (face[r], face[c]);
+            sign[i] * sign[j] * gamma[(i, j)]
+        } else {
+            0.0
         }
+    });
+    let b = SVector::<f64, P>::from_fn(|r, _| {
+        if r < k {
+            sign[face[r]] * xi[face[r]]
+        } else {
+            0.0
+        }
+    });
+    let Some(l) = cholesky_leading(&reduced, k) else {
+        let on = |i: usize| set & (1 << i) != 0;
+        return (
+            SVector::from_fn(|i, _| if on(i) { 0.0 } else { xi[i] }),
+            SVector::zeros(),
+        );
     };
-    (xi - gamma * lambda.component_mul(sign), lambda)
+    let y = cholesky_solve_leading(&l, &b, k);
+    // Scatter: lambda on the faces, and the rate xi - Gamma N lambda.
+    let mut lambda = SVector::<f64, P>::zeros();
+    let mut rate = *xi;
+    for r in 0..k {
+        let i = face[r];
+        lambda[i] = y[r];
+        let w = y[r] * sign[i];
+        for m in 0..P {
+            rate[m] -= gamma[(m, i)] * w;
+        }
+    }
+    (rate, lambda)
 }
 
 #[cfg(test)]

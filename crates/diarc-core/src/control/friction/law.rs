@@ -3,7 +3,7 @@
 //!
 //! Its estimate is longer than `theta` (`A = 2 N + 1` or `3 N + 1` entries), a size stable
 //! Rust cannot write from `N`. The law is therefore built at its literal sizes, one arm of a
-//! `match` per joint count and model (the same device as [`crate::eigen::eigen_range`]), and
+//! `match` per joint count and model (the same device as [`crate::eigen::complex_eigenvalues`]), and
 //! held boxed, so the simulator, its logs and the bindings keep the arm's `(N, P)` and are not
 //! compiled again per friction model. The box is made once, when the controller is built; a
 //! step allocates nothing (one virtual call).

@@ -5,7 +5,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::change_detection::ChangeResponse;
-use super::{EstimatorDiagnostics, LeastSquares, symmetrise};
+use super::{EstimatorDiagnostics, LeastSquares};
 use crate::control::regression::Regressor;
 use crate::sizes::{EstimateSize, Joints};
 
@@ -75,9 +75,9 @@ where
             gamma[(j, 0)] = 0.0;
         }
         gamma[(0, 0)] = self.settings.rho0;
-        match gamma.cholesky() {
-            Some(ch) => {
-                self.information = symmetrise(&ch.inverse());
+        match crate::spd::spd_inverse(&gamma) {
+            Some(information) => {
+                self.information = information;
                 self.eig_range = crate::eigen::eigen_range(&gamma);
                 self.gamma = gamma;
             }

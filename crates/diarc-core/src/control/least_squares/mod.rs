@@ -105,10 +105,12 @@ where
 {
     /// Whether the estimate, its rate and the information matrix are all finite.
     pub fn is_finite(&self) -> bool {
-        self.theta_n.iter().all(|v| v.is_finite())
-            && self.rate_n.iter().all(|v| v.is_finite())
-            && self.information.iter().all(|v| v.is_finite())
-            && self.gamma.iter().all(|v| v.is_finite())
+        // `v * 0` is 0 for a finite `v` and NaN otherwise: one branch-free pass.
+        let zero = |m: &[f64]| m.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0;
+        zero(self.theta_n.as_slice())
+            && zero(self.rate_n.as_slice())
+            && zero(self.information.as_slice())
+            && zero(self.gamma.as_slice())
     }
 
     /// An estimator at `theta0` with `Gamma = rho0 I`; fails on invalid settings.
@@ -213,19 +215,21 @@ where
         // The forgetting factor and rate limit of this sample (raised after a detected change).
         let (alpha, rate_limit) = self.detect_change(y, psi, &error, dt, &mut diag);
         let s = &self.settings;
-        let den = 1.0 + s.nu * (zeta_n.transpose() * self.gamma * zeta_n).trace();
+        // Zeta Zeta^T once, for the information update and for the normalisation
+        // tr(Zeta^T Gamma Zeta) = <Gamma, Zeta Zeta^T> (Frobenius).
+        let outer = zeta_n * zeta_n.transpose();
+        let den = 1.0 + s.nu * self.gamma.dot(&outer);
         let decay = (-alpha * dt).exp();
         let c = if alpha > 0.0 {
             -(-alpha * dt).exp_m1() / alpha
         } else {
             dt
         };
-        let info_next =
-            symmetrise(&(self.information * decay + zeta_n * zeta_n.transpose() * (c / den)));
-        let gamma_next = info_next.cholesky().map(|ch| symmetrise(&ch.inverse()));
+        let info_next = symmetrise(&(self.information * decay + outer * (c / den)));
+        let gamma_next = crate::spd::spd_inverse(&info_next);
         // Gain for this sample: the end-of-sample one (falls back to the current on a failed factorisation).
         let gain = gamma_next.unwrap_or(self.gamma);
-        let xi = gain * zeta_n * error * (c / (dt * den));
+        let xi = gain * (zeta_n * (error * (c / (dt * den))));
         let sat = saturate_rate(&xi, &SVector::repeat(1.0), rate_limit);
         diag.rate_limited = sat.limited;
         if let Some(g) = gamma_next

@@ -4,32 +4,24 @@
 
 use nalgebra::{Complex, SMatrix};
 
-/// Smallest and largest eigenvalue of a symmetric P x P matrix, `P` one of the sizes the size
-/// bounds allow: `1..=7` (every joint count `1..=6` and parameter count `2..=7`) and the
-/// estimates with rod friction, `2 N + 1` and `3 N + 1` (9, 10, 11, 13, 16, 19).
-///
-/// nalgebra's symmetric eigenvalues need `Const<P>: DimSub<U1>`, which holds for every literal
-/// size but not for a generic `P`; the matrix is therefore handed to the solver at its literal
-/// size (a copy the optimiser removes, `P` being a constant), so no bound leaks to the callers.
+mod symmetric;
+
+pub use symmetric::symmetric_eigenvalues;
+
+/// Smallest and largest eigenvalue of a symmetric P x P matrix (lower triangle read), by
+/// [`symmetric_eigenvalues`]: allocation-free, any size. `(NaN, NaN)` if the matrix has a
+/// non-finite entry (every comparison with the result is then false).
 pub fn eigen_range<const P: usize>(m: &SMatrix<f64, P, P>) -> (f64, f64) {
-    macro_rules! at_literal_size {
-        ($($p:literal)*) => {
-            match P {
-                $($p => {
-                    let ev = SMatrix::<f64, $p, $p>::from_fn(|i, j| m[(i, j)]).symmetric_eigenvalues();
-                    (ev.min(), ev.max())
-                })*
-                _ => unreachable!("P = {P}: not a size the size bounds allow"),
-            }
-        };
+    match symmetric_eigenvalues(m) {
+        Some(ev) => (ev.min(), ev.max()),
+        None => (f64::NAN, f64::NAN),
     }
-    at_literal_size!(1 2 3 4 5 6 7 9 10 11 13 16 19)
 }
 
 /// Every eigenvalue of a general D x D matrix, `D` the size of a matrix this crate builds:
 /// `1..=7` (theta) or the plant state `5 N`, `N = 1..=6`. Not for the control loop (it
-/// allocates the result). As [`eigen_range`], the matrix goes to the solver at its literal
-/// size.
+/// allocates the result). The matrix goes to nalgebra's solver at its literal size
+/// (nalgebra needs `Const<D>: DimSub<U1>`, which holds for literals, not for a generic `D`).
 pub fn complex_eigenvalues<const D: usize>(m: &SMatrix<f64, D, D>) -> Vec<Complex<f64>> {
     macro_rules! at_literal_size {
         ($($d:literal)*) => {
