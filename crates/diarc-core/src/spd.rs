@@ -1,14 +1,16 @@
 //! Cholesky factorisation, inverse and solve of small symmetric positive definite matrices of
 //! a const size, allocation-free, exploiting symmetry: the inverse `A^-1 = L^-T L^-1` costs
 //! about `P^3 / 2` multiply-adds (factor, triangular inverse, product; a third each), where
-//! solving `A X = I` column by column costs `2 P^3`. The estimator inverts its information
+//! factorising and solving `A X = I` column by column (two triangular solves per column) costs
+//! about `7 P^3 / 6`. The estimator inverts its information
 //! matrix every sample with it (37).
 
 use nalgebra::{SMatrix, SVector};
 
 /// The lower Cholesky factor `L` (`A = L L^T`) of the leading `k x k` block of `a` (lower
 /// triangle read), in the leading block of the result; `None` unless every pivot is positive
-/// and finite (as nalgebra's `cholesky`). Entries outside the leading block are zero.
+/// and finite (nalgebra's `cholesky` also rejects a non-positive pivot, but accepts an
+/// infinite one). Entries outside the leading block are zero.
 pub fn cholesky_leading<const P: usize>(
     a: &SMatrix<f64, P, P>,
     k: usize,

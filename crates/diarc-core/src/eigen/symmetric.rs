@@ -3,10 +3,13 @@
 //! shift on the tridiagonal (Golub and Van Loan, *Matrix Computations*, 4th ed., algorithms
 //! 8.3.1 and 8.3.3; the QL ordering of Bowdler, Martin, Reinsch and Wilkinson, `tql1`,
 //! Numer. Math. 11, 1968). Eigenvalues only: no rotation is accumulated, so the cost is about
-//! `4/3 P^3` for the reduction and `O(P^2)` for the iteration.
+//! `2/3 P^3` multiply-adds for the reduction and `O(P^2)` for the iteration.
 //!
-//! Both triangles are used and kept equal; the input's upper triangle is ignored beyond what
-//! symmetry implies (the lower one is read).
+//! Only the input's lower triangle is read; the working copy is kept symmetric. The matrix is
+//! first scaled by the power of two nearest its largest entry (as nalgebra's solver scales by
+//! that entry), so no square in the reduction or the rotations overflows or underflows, and
+//! since a power-of-two scaling is exact in floating point, the result is the same, bit for
+//! bit, as without it wherever that would not over- or underflow.
 
 use nalgebra::{SMatrix, SVector};
 
@@ -106,7 +109,7 @@ fn ql_sweep<const P: usize>(d: &mut SVector<f64, P>, e: &mut SVector<f64, P>, l:
     for i in (l..m).rev() {
         let f = s * e[i];
         let b = c * e[i];
-        // Of the size of the entries: no overflow below 1e154 (far beyond any use here).
+        // Of the size of the (scaled, at most 2) entries: the squares cannot overflow.
         r = (f * f + g * g).sqrt();
         e[i + 1] = r;
         if r == 0.0 {
@@ -130,12 +133,19 @@ fn ql_sweep<const P: usize>(d: &mut SVector<f64, P>, e: &mut SVector<f64, P>, l:
 }
 
 /// Every eigenvalue of the symmetric `a` (lower triangle read), in no particular order;
-/// `None` if the iteration did not converge (non-finite entries, for instance).
+/// `None` if an entry is not finite or the iteration did not converge.
 pub fn symmetric_eigenvalues<const P: usize>(a: &SMatrix<f64, P, P>) -> Option<SVector<f64, P>> {
     if !a.iter().all(|v| v.is_finite()) {
         return None;
     }
-    tridiagonal_eigenvalues(tridiagonalize(a))
+    let amax = a.amax();
+    if amax == 0.0 {
+        return Some(SVector::zeros());
+    }
+    // 2^-e with 2^e near the largest entry; e clamped so both powers stay normal numbers.
+    let e = (amax.log2().round() as i32).clamp(-1000, 1000);
+    let ev = tridiagonal_eigenvalues(tridiagonalize(&(a * 2f64.powi(-e))))?;
+    Some(ev * 2f64.powi(e))
 }
 
 #[cfg(test)]

@@ -1,5 +1,5 @@
 //! The eigenvalues against two independent oracles: matrices built as `Q diag(lambda) Q^T` from
-//! a random orthogonal `Q` (nalgebra's QR of a random matrix), whose eigenvalues are `lambda` by
+//! a random orthogonal `Q` (Gram-Schmidt of a random matrix), whose eigenvalues are `lambda` by
 //! construction, and nalgebra's own symmetric eigenvalue solver.
 
 use super::*;
@@ -12,7 +12,8 @@ fn sorted<const P: usize>(v: SVector<f64, P>) -> Vec<f64> {
 }
 
 /// `Q diag(lambda) Q^T` with `Q` orthogonal: `seed`'s columns orthonormalised by modified
-/// Gram-Schmidt (twice, for orthogonality to rounding), shifted by `2 I` so they are independent.
+/// Gram-Schmidt (twice, for orthogonality to rounding), shifted by `2 I` (independent almost
+/// surely; a dependent draw would give a non-finite column, which fails the check, not passes it).
 fn with_spectrum<const P: usize>(seed: &[f64], lambda: &[f64]) -> SMatrix<f64, P, P> {
     let mut q = SMatrix::<f64, P, P>::from_fn(|i, j| seed[i * P + j]) + SMatrix::identity() * 2.0;
     for _ in 0..2 {
@@ -70,6 +71,11 @@ proptest! {
         entries in prop::collection::vec(-1e2..1e2f64, 49),
     ) {
         let a = SMatrix::<f64, 7, 7>::from_fn(|i, j| entries[i.max(j) * 7 + i.min(j)]);
+        // The power-of-two scaling changes no bit at these magnitudes.
+        prop_assert_eq!(
+            symmetric_eigenvalues(&a),
+            tridiagonal_eigenvalues(tridiagonalize(&a))
+        );
         let got = sorted(symmetric_eigenvalues(&a).expect("converges"));
         let want = sorted(a.symmetric_eigenvalues());
         let scale = want.iter().fold(1.0f64, |m, v| m.max(v.abs()));
@@ -80,7 +86,7 @@ proptest! {
 }
 
 #[test]
-fn repeated_eigenvalues_and_a_diagonal_matrix_are_exact() {
+fn repeated_eigenvalues_and_a_diagonal_matrix_are_recovered() {
     // rho I plus a rank-one update: eigenvalue rho (multiplicity 9) and rho + |u|^2.
     let u = SVector::<f64, 10>::from_fn(|i, _| (i as f64 + 1.0) * 0.1);
     let a = SMatrix::<f64, 10, 10>::identity() * 2.5 + u * u.transpose();
@@ -101,4 +107,32 @@ fn non_finite_entries_give_none() {
     let mut a = SMatrix::<f64, 3, 3>::identity();
     a[(2, 1)] = f64::NAN;
     assert!(symmetric_eigenvalues(&a).is_none());
+}
+
+#[test]
+fn the_zero_matrix_and_extreme_scales_are_handled() {
+    assert_eq!(
+        symmetric_eigenvalues(&SMatrix::<f64, 3, 3>::zeros()),
+        Some(SVector::zeros())
+    );
+    let seed: Vec<f64> = (0..16).map(|i| ((i * 7 % 11) as f64 - 5.0) / 5.0).collect();
+    let lambda = [3.0, -1.0, 0.5, 2.0];
+    let mut want = lambda.to_vec();
+    want.sort_by(f64::total_cmp);
+    // The same spectrum scaled by 1e-200 and 1e200: squares of such entries under- or overflow
+    // unless the solver rescales first.
+    for scale in [1e-200, 1e200] {
+        let a = with_spectrum::<4>(&seed, &lambda) * scale;
+        let got = sorted(symmetric_eigenvalues(&a).expect("converges"));
+        for (g, w) in got.iter().zip(&want) {
+            assert!((g / scale - w).abs() <= 1e-12 * 3.0, "{scale}: {got:?}");
+        }
+    }
+    // A tiny off-diagonal pair: eigenvalues +-1e-300.
+    let t = SMatrix::<f64, 2, 2>::new(0.0, 1e-300, 1e-300, 0.0);
+    let got = sorted(symmetric_eigenvalues(&t).expect("converges"));
+    assert!(
+        (got[0] + 1e-300).abs() <= 1e-312 && (got[1] - 1e-300).abs() <= 1e-312,
+        "{got:?}"
+    );
 }

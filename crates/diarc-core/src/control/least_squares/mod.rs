@@ -105,7 +105,7 @@ where
 {
     /// Whether the estimate, its rate and the information matrix are all finite.
     pub fn is_finite(&self) -> bool {
-        // `v * 0` is 0 for a finite `v` and NaN otherwise: one branch-free pass.
+        // `v * 0` is 0 for a finite `v` and NaN otherwise: one pass per array, no branch per entry.
         let zero = |m: &[f64]| m.iter().fold(0.0, |acc, v| acc + v * 0.0) == 0.0;
         zero(self.theta_n.as_slice())
             && zero(self.rate_n.as_slice())
